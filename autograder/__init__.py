@@ -1,0 +1,1 @@
+"""Build, release and grade the CV Companion exercises on top of nbgrader."""

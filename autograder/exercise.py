@@ -1,0 +1,189 @@
+"""Read one MyST exercise and turn it into an nbgrader source notebook.
+
+An exercise cell says what it is through its tags and its ``cvc`` metadata:
+
+``solution`` + ``reference: solutions.mod.func``
+    the stub students see; the source gets the inlined reference closure;
+``solution`` + ``answers: [name, ...]``
+    numeric answers; the source gets the reference's values;
+``tests`` + ``grades``/``cases``/``points``
+    the visible check; the named case set decides its points;
+``written`` (markdown) + ``points``
+    a written answer graded by hand; the cell holds the model answer and rubric.
+
+Every other cell is locked.
+"""
+from __future__ import annotations
+
+import ast
+import importlib.util
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+
+import jupytext
+import nbformat
+
+from . import banned, inline
+from .cases import Call, rng_for
+
+BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
+
+
+class ExerciseError(ValueError):
+    """An exercise source is malformed or its reference breaks its own rules."""
+
+
+@dataclass
+class TestSpec:
+    """How one test cell is scored: a set of cases against one solution cell."""
+
+    test_id: str
+    solution_id: str
+    points: float
+    kind: str  # "call" or "answers"
+    function: str | None
+    cases: list  # Call objects, or variable names for "answers"
+    expected: list  # the reference's value per case
+    banned: list = field(default_factory=list)
+
+
+@dataclass
+class BuiltNotebook:
+    name: str
+    notebook: nbformat.NotebookNode
+    tests: list
+
+
+def load_cases(folder: Path) -> ModuleType | None:
+    path = folder / "cases.py"
+    if not path.exists():
+        return None
+    spec = importlib.util.spec_from_file_location(f"cvc_cases_{folder.name.replace('-', '_')}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _function_name(source: str) -> str:
+    defs = [n for n in ast.parse(source).body if isinstance(n, ast.FunctionDef)]
+    if len(defs) != 1:
+        raise ExerciseError("a reference stub must define exactly one function")
+    return defs[0].name
+
+
+def _signature(source: str, name: str) -> str:
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.FunctionDef) and node.name == name:
+            return ast.dump(node.args)
+    raise ExerciseError(f"no function {name!r} in the inlined reference")
+
+
+def _answers_source(names, values) -> str:
+    lines = []
+    for name, value in zip(names, values):
+        literal = value.tolist() if hasattr(value, "tolist") else value
+        lines.append(f"{name} = {literal!r}")
+    return "\n".join(lines)
+
+
+def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
+    """Parse ``md_path`` and return the nbgrader source notebook and its tests."""
+    name = md_path.stem
+    nb = jupytext.read(md_path)
+    cases_module = load_cases(md_path.parent)
+    solutions: dict[str, dict] = {}
+    tests: list[TestSpec] = []
+    seen_ids: set[str] = set()
+
+    def grade_id(cell, fallback):
+        gid = cell.metadata.get("cvc", {}).get("grade_id", fallback)
+        if gid in seen_ids:
+            raise ExerciseError(f"{md_path.name}: duplicate grade_id {gid!r}")
+        seen_ids.add(gid)
+        return gid
+
+    for index, cell in enumerate(nb.cells):
+        tags = cell.metadata.get("tags", [])
+        cvc = cell.metadata.get("cvc", {})
+        if "solution" in tags:
+            gid = grade_id(cell, None)
+            if not gid:
+                raise ExerciseError(f"{md_path.name}: a solution cell needs cvc.grade_id")
+            solutions[gid] = {"cell": cell, **cvc}
+            cell.metadata["nbgrader"] = {"grade": False, "solution": True, "locked": False,
+                                         "grade_id": gid, "schema_version": 3}
+        elif "tests" in tags:
+            gid = grade_id(cell, None)
+            for key in ("points", "grades", "cases"):
+                if key not in cvc:
+                    raise ExerciseError(f"{md_path.name}: test cell {gid!r} needs cvc.{key}")
+            cell.metadata["nbgrader"] = {"grade": True, "solution": False, "locked": True,
+                                         "points": float(cvc["points"]), "grade_id": gid,
+                                         "schema_version": 3}
+        elif "written" in tags:
+            gid = grade_id(cell, None)
+            cell.metadata["nbgrader"] = {"grade": True, "solution": True, "locked": False,
+                                         "points": float(cvc["points"]), "grade_id": gid,
+                                         "schema_version": 3, "task": False}
+        else:
+            gid = grade_id(cell, f"{name}-cell-{index}")
+            cell.metadata["nbgrader"] = {"grade": False, "solution": False, "locked": True,
+                                         "grade_id": gid, "schema_version": 3}
+
+    for cell in nb.cells:
+        if "tests" not in cell.metadata.get("tags", []):
+            continue
+        cvc = cell.metadata["cvc"]
+        target = solutions.get(cvc["grades"])
+        if target is None:
+            raise ExerciseError(f"{md_path.name}: {cvc['grade_id']} grades unknown cell {cvc['grades']!r}")
+        if cases_module is None or not hasattr(cases_module, cvc["cases"]):
+            raise ExerciseError(f"{md_path.name}: cases.py has no {cvc['cases']!r}")
+        make_cases = getattr(cases_module, cvc["cases"])
+        if "reference" in target:
+            function = _function_name(target["cell"].source)
+            reference = inline.resolve(target["reference"])
+            calls = make_cases(rng_for(assignment, name, cvc["grade_id"]))
+            if not calls or not all(isinstance(c, Call) for c in calls):
+                raise ExerciseError(f"{cvc['cases']} must return a non-empty list of Call")
+            expected = [reference(*c.args, **c.kwargs) for c in calls]
+            tests.append(TestSpec(cvc["grade_id"], cvc["grades"], float(cvc["points"]), "call",
+                                  function, calls, expected, list(target.get("banned", []))))
+        else:
+            answers = make_cases()
+            names = list(target["answers"])
+            if sorted(answers) != sorted(names):
+                raise ExerciseError(f"{cvc['cases']} must return exactly {names}")
+            tests.append(TestSpec(cvc["grade_id"], cvc["grades"], float(cvc["points"]), "answers",
+                                  None, names, [answers[n] for n in names],
+                                  list(target.get("banned", []))))
+
+    for gid, target in solutions.items():
+        cell = target["cell"]
+        stub = cell.source
+        if "reference" in target:
+            body = inline.closure(target["reference"])
+            function = _function_name(stub)
+            if _signature(body, function) != _signature(stub, function):
+                raise ExerciseError(f"{md_path.name}: the stub of {function} and "
+                                    f"{target['reference']} have different signatures")
+            problems = banned.find_banned(body, target.get("banned", []))
+            if problems:
+                raise ExerciseError(f"{target['reference']} breaks its own exercise's rules: {problems}")
+        else:
+            spec = next((t for t in tests if t.solution_id == gid), None)
+            if spec is None:
+                raise ExerciseError(f"{md_path.name}: no test cell grades {gid!r}")
+            body = _answers_source(spec.cases, spec.expected) + "\n"
+        cell.source = f"{BEGIN}\n{body}{END}"
+        cell.metadata["cvc"] = {"stub": stub}
+    for cell in nb.cells:
+        # Keep only what the release needs: the stub. References and case names stay here.
+        if "cvc" in cell.metadata and "stub" not in cell.metadata["cvc"]:
+            del cell.metadata["cvc"]
+        if cell.metadata.get("tags") in (["solution"], ["tests"], ["written"]):
+            del cell.metadata["tags"]
+    nb.metadata.pop("jupytext", None)
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+    return BuiltNotebook(name, nb, tests)

@@ -1,0 +1,31 @@
+"""``export``: nbgrader's grade CSV, written by its own CsvExportPlugin."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from nbgrader.api import Gradebook
+from nbgrader.plugins.export import CsvExportPlugin
+
+from .paths import Course
+
+
+def export_csv(course: Course, destination: Path) -> Path:
+    plugin = CsvExportPlugin()
+    plugin.to = str(destination)
+    with Gradebook(course.db_url) as gb:
+        plugin.export(gb)
+    return destination
+
+
+def run(args: argparse.Namespace) -> None:
+    course = Course.at(args.course)
+    path = export_csv(course, Path(args.to) if args.to else course.root / "grades.csv")
+    print(f"wrote {path}")
+
+
+def add_parser(sub):
+    p = sub.add_parser("export", help="write nbgrader's grade CSV", description=__doc__)
+    p.add_argument("--to", help="CSV file to write (default: COURSE/grades.csv)")
+    p.set_defaults(run=run)
+    return p

@@ -1,0 +1,151 @@
+"""Inline a reference function and the private helpers it needs (an AST closure).
+
+The solution region of an nbgrader source notebook must run in a kernel where
+``solutions`` cannot be imported. So instead of ``from solutions... import f``
+we copy the source of ``f``, of every module-level helper, constant and class
+it reaches inside the ``solutions`` package, and the third-party imports they
+use. The result is one block of code in dependency order.
+"""
+from __future__ import annotations
+
+import ast
+import builtins
+import importlib
+import inspect
+from dataclasses import dataclass, field
+
+PACKAGE = "solutions"
+
+
+@dataclass
+class _Module:
+    name: str
+    tree: ast.Module
+    source: str
+    # name -> (statement index, statement) for top-level bindings
+    bindings: dict = field(default_factory=dict)
+
+
+_cache: dict[str, _Module] = {}
+
+
+def _load(module_name: str) -> _Module:
+    if module_name not in _cache:
+        module = importlib.import_module(module_name)
+        source = inspect.getsource(module)
+        tree = ast.parse(source)
+        parsed = _Module(module_name, tree, source)
+        for index, stmt in enumerate(tree.body):
+            for name in _bound_names(stmt):
+                parsed.bindings[name] = (index, stmt)
+        _cache[module_name] = parsed
+    return _cache[module_name]
+
+
+def _bound_names(stmt: ast.stmt) -> list[str]:
+    if isinstance(stmt, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+        return [stmt.name]
+    if isinstance(stmt, (ast.Import, ast.ImportFrom)):
+        return [(a.asname or a.name).split(".")[0] for a in stmt.names]
+    if isinstance(stmt, ast.Assign):
+        return [t.id for t in stmt.targets if isinstance(t, ast.Name)]
+    if isinstance(stmt, ast.AnnAssign) and isinstance(stmt.target, ast.Name):
+        return [stmt.target.id]
+    return []
+
+
+def _used_names(node: ast.AST) -> set[str]:
+    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} - set(dir(builtins))
+
+
+def _resolve_from(module: _Module, stmt: ast.ImportFrom) -> str | None:
+    """The absolute module an ``ImportFrom`` names, if it is inside the package."""
+    if stmt.level:
+        base = module.name.rsplit(".", stmt.level)[0]
+        target = f"{base}.{stmt.module}" if stmt.module else base
+    else:
+        target = stmt.module or ""
+    return target if target.split(".")[0] == PACKAGE else None
+
+
+class InlineError(RuntimeError):
+    """The closure of a reference function cannot be inlined."""
+
+
+def closure(dotted: str) -> str:
+    """Return standalone source defining the function named by ``dotted``.
+
+    ``dotted`` is ``"solutions.module.function"``. Third-party imports come
+    first, then helpers in dependency order, then the function itself.
+    """
+    module_name, _, func_name = dotted.rpartition(".")
+    if module_name.split(".")[0] != PACKAGE:
+        raise InlineError(f"reference {dotted!r} is not inside the {PACKAGE} package")
+    imports: list[str] = []
+    blocks: list[str] = []
+    seen: set[tuple[str, str]] = set()
+
+    def visit(mod_name: str, name: str) -> None:
+        key = (mod_name, name)
+        if key in seen:
+            return
+        seen.add(key)
+        module = _load(mod_name)
+        if name not in module.bindings:
+            raise InlineError(f"{name!r} is not defined at the top of {mod_name}")
+        _, stmt = module.bindings[name]
+        if isinstance(stmt, (ast.Import, ast.ImportFrom)):
+            inner = _resolve_from(module, stmt) if isinstance(stmt, ast.ImportFrom) else None
+            if inner is not None:
+                alias = next(a for a in stmt.names if (a.asname or a.name) == name)
+                if alias.asname and alias.asname != alias.name:
+                    raise InlineError(f"renamed import of {alias.name} in {mod_name}")
+                visit(inner, alias.name)
+            elif isinstance(stmt, ast.Import) and any(
+                a.name.split(".")[0] == PACKAGE for a in stmt.names
+            ):
+                raise InlineError(f"{mod_name} imports the {PACKAGE} package as a module")
+            else:
+                line = ast.unparse(_only_alias(stmt, name))
+                if line not in imports:
+                    imports.append(line)
+            return
+        for used in sorted(_used_names(stmt) - _locals(stmt)):
+            if used in module.bindings:
+                visit(mod_name, used)
+        text = ast.get_source_segment(module.source, stmt, padded=False)
+        decorators = "".join(
+            "@" + ast.get_source_segment(module.source, d) + "\n"
+            for d in getattr(stmt, "decorator_list", [])
+        )
+        block = decorators + text
+        if block not in blocks:
+            blocks.append(block)
+
+    visit(module_name, func_name)
+    return "\n".join(imports) + "\n\n\n" + "\n\n\n".join(blocks) + "\n"
+
+
+def _only_alias(stmt: ast.Import | ast.ImportFrom, name: str):
+    """A copy of an import statement that binds only ``name``."""
+    names = [a for a in stmt.names if (a.asname or a.name).split(".")[0] == name]
+    if isinstance(stmt, ast.Import):
+        return ast.Import(names=names)
+    return ast.ImportFrom(module=stmt.module, names=names, level=stmt.level)
+
+
+def _locals(stmt: ast.stmt) -> set[str]:
+    """Names a definition binds for itself (arguments and assignments)."""
+    bound: set[str] = set()
+    for node in ast.walk(stmt):
+        if isinstance(node, ast.arg):
+            bound.add(node.arg)
+        elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            bound.add(node.id)
+    return bound
+
+
+def resolve(dotted: str):
+    """Import and return the object named by ``"package.module.name"``."""
+    module_name, _, name = dotted.rpartition(".")
+    return getattr(importlib.import_module(module_name), name)

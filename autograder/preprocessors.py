@@ -1,0 +1,103 @@
+"""Our nbgrader preprocessors for release and sanitising.
+
+``StubClearSolutions`` releases the exercise's own stub (signature and
+docstring) instead of nbgrader's generic one. ``RebuildFromRelease`` puts a
+submission back into the release's shape before anything runs: locked and
+test cells come from the release, solution cells from the student, deleted
+cells are re-inserted, duplicates and foreign cells are demoted to scratch.
+"""
+from __future__ import annotations
+
+import nbformat
+from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
+from traitlets import Unicode
+
+from . import ledger
+from .paths import Course
+
+
+class StubClearSolutions(ClearSolutions):
+    """Replace a solution cell by ``metadata.cvc.stub`` where the exercise gave one."""
+
+    def _replace_solution_region(self, cell, language):
+        stub = cell.metadata.get("cvc", {}).pop("stub", None)
+        if not cell.metadata.get("cvc"):
+            cell.metadata.pop("cvc", None)
+        if stub is None:
+            return super()._replace_solution_region(cell, language)
+        cell.source = stub
+        return True
+
+
+def _grade_id(cell):
+    return cell.metadata.get("nbgrader", {}).get("grade_id")
+
+
+def _scratch(cell):
+    """A student's own cell: kept, but it carries no nbgrader identity."""
+    cell = nbformat.from_dict(cell)
+    cell.metadata.pop("nbgrader", None)
+    return cell
+
+
+def rebuild(template, submitted):
+    """Return (notebook, reasons): ``submitted`` merged into ``template``'s cells.
+
+    Each template cell is an anchor. A student's cell without a known grade id
+    (their own scratch cell) stays just before the next anchor it preceded.
+    """
+    reasons = []
+    anchors = {_grade_id(c): c for c in template.cells}
+    first = {}
+    before = {}  # grade id -> scratch cells that came before it
+    pending = []
+    for cell in submitted.cells:
+        gid = _grade_id(cell)
+        if gid in anchors and gid not in first:
+            first[gid] = cell
+            before[gid], pending = pending, []
+        elif gid in anchors:
+            reasons.append(f"cell {gid} appeared more than once: the copy was kept as an ungraded cell")
+            pending.append(_scratch(cell))
+        else:
+            pending.append(_scratch(cell))
+    cells = []
+    for tcell in template.cells:
+        gid = _grade_id(tcell)
+        cells.extend(before.get(gid, []))
+        mine = first.get(gid)
+        meta = tcell.metadata.get("nbgrader", {})
+        if meta.get("solution") and mine is not None and mine.cell_type == tcell.cell_type:
+            cell = nbformat.from_dict(tcell)
+            cell.source = mine.source
+            cells.append(cell)
+            continue
+        if meta.get("solution"):
+            what = "was missing" if mine is None else "changed its cell type"
+            reasons.append(f"solution cell {gid} {what}: the stub was graded")
+        elif mine is None and meta.get("grade"):
+            reasons.append(f"test cell {gid} was missing: re-inserted")
+        elif mine is not None and (mine.source != tcell.source or mine.cell_type != tcell.cell_type):
+            kind = "test" if meta.get("grade") else "locked"
+            reasons.append(f"{kind} cell {gid} was edited: restored")
+        cells.append(nbformat.from_dict(tcell))
+    cells.extend(pending)
+    out = nbformat.from_dict(template)
+    out.cells = cells
+    return out, reasons
+
+
+class RebuildFromRelease(NbGraderPreprocessor):
+    """Sanitise a submission against the released notebook (see :func:`rebuild`)."""
+
+    course_root = Unicode("").tag(config=True)
+
+    def preprocess(self, nb, resources):
+        info = resources["nbgrader"]
+        course = Course.at(self.course_root)
+        path = course.release(info["assignment"]) / f"{info['notebook']}.ipynb"
+        template = nbformat.read(path, as_version=4)
+        rebuilt, reasons = rebuild(template, nb)
+        for reason in reasons:
+            ledger.add_reason(course, info["assignment"], info["student"], info["notebook"], reason)
+        return rebuilt, resources

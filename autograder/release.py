@@ -1,0 +1,36 @@
+"""``release``: nbgrader's generate_assignment, source/ -> release/."""
+from __future__ import annotations
+
+import argparse
+
+from nbgrader.apps import NbGraderAPI
+
+from .build import assignments
+from .nbconfig import make_config
+from .paths import Course
+
+
+class ReleaseError(RuntimeError):
+    pass
+
+
+def release(course: Course, assignment: str) -> None:
+    api = NbGraderAPI(config=make_config(course))
+    result = api.generate_assignment(assignment, force=True, create=True)
+    if not result["success"]:
+        raise ReleaseError(f"generate_assignment {assignment} failed:\n{result['log']}\n{result.get('error', '')}")
+
+
+def run(args: argparse.Namespace) -> None:
+    course = Course.at(args.course)
+    for assignment in args.assignments or assignments():
+        release(course, assignment)
+        print(f"released {assignment} -> {course.release(assignment)}")
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("release", help="generate the student release (nbgrader generate_assignment)",
+                       description=__doc__)
+    p.add_argument("assignments", nargs="*", help="assignments to release (default: all)")
+    p.set_defaults(run=run)
+    return p

@@ -1,0 +1,169 @@
+"""Trusted scoring: compare the collected answers with the reference's, outside the kernel.
+
+Runs in the instructor's process after ``StudentExecute`` and before nbgrader's
+``SaveAutoGrades``. It rewrites each test cell's outputs into a verdict that
+``nbgrader.utils.determine_grade`` understands: an ``error`` output for 0, an
+``execute_result`` holding the partial score otherwise. Messages never contain
+hidden inputs, expected values or the student's own exception text for a
+hidden case (which could echo the inputs).
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from nbformat.v4 import new_output
+from nbgrader.preprocessors import NbGraderPreprocessor
+from traitlets import Unicode
+
+from . import ledger
+from .banned import find_banned
+from .paths import Course
+
+
+@dataclass
+class CaseVerdict:
+    case: str
+    label: str
+    passed: bool
+    message: str
+
+
+def _load_parts(folder: Path, count: int) -> list[np.ndarray]:
+    parts = []
+    for i in range(count):
+        # allow_pickle=False: an object array in a forged file is refused here.
+        parts.append(np.load(folder / f"{i}.npy", allow_pickle=False))
+    return parts
+
+
+def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol: float) -> str | None:
+    """Return None if ``got`` is an acceptable answer for ``want``, else a short reason."""
+    if type(got) is not np.ndarray:
+        return f"an answer must be a numpy array or number, got {type(got).__name__}"
+    if exact_dtype and got.dtype != want.dtype:
+        return f"dtype {got.dtype}, expected {want.dtype}"
+    if not exact_dtype and got.dtype.kind != want.dtype.kind and not (
+        got.dtype.kind in "iu" and want.dtype.kind in "iu"
+    ):
+        return f"dtype kind {got.dtype} does not match the expected kind"
+    if got.shape != want.shape:
+        return f"shape {got.shape}, expected {want.shape}"
+    if got.dtype.kind in "fc":
+        if np.isnan(got).any():
+            return "contains NaN"
+        if not np.array_equal(np.isinf(got), np.isinf(want)) or not np.array_equal(
+            got[np.isinf(got)], want[np.isinf(want)]
+        ):
+            return "has ±inf where none is expected"
+        finite = np.isfinite(want)
+        bad = ~np.isclose(got[finite], want[finite], rtol=rtol, atol=atol)
+    elif got.dtype.kind in "iub" and want.dtype.kind in "iub":
+        bad = got.astype(np.int64) != want.astype(np.int64)
+    else:
+        bad = got != want
+    wrong = int(np.count_nonzero(bad))
+    if wrong:
+        return f"{wrong} of {want.size} values differ"
+    return None
+
+
+def judge_case(answer_dir: Path, expected_dir: Path) -> str | None:
+    """Compare one collected answer with its expected value; None means it passed."""
+    meta = json.loads((expected_dir / "meta.json").read_text())
+    try:
+        record = json.loads((answer_dir / "result.json").read_text())
+    except (OSError, ValueError):
+        return "no answer was collected (the kernel stopped or timed out first)"
+    status = record.get("status") if isinstance(record, dict) else None
+    if status == "error":
+        # Only the exception type: its text could quote the hidden input.
+        return f"raised {str(record.get('error', '')).split(':')[0][:60]}"
+    if status == "timeout":
+        return "took too long"
+    if status != "ok":
+        return str(record.get("error", "no usable answer"))[:200] if isinstance(record, dict) else "no usable answer"
+    if record.get("structure") != meta["structure"]:
+        return "returned a tuple" if meta["structure"] == "single" else "should return a tuple"
+    count = meta["parts"]
+    try:
+        got = _load_parts(answer_dir, count)
+    except (OSError, ValueError) as exc:
+        return f"the answer could not be read safely ({type(exc).__name__})"
+    want = _load_parts(expected_dir, count)
+    for i, (g, w) in enumerate(zip(got, want)):
+        problem = compare_array(g, w, exact_dtype=meta["exact_dtype"], rtol=meta["rtol"], atol=meta["atol"])
+        if problem:
+            return problem if count == 1 else f"item {i}: {problem}"
+    return None
+
+
+def _visible_text(outputs) -> str:
+    """The student's own check output, as plain text (it cannot set the grade)."""
+    lines = []
+    for out in outputs:
+        if out.output_type == "stream":
+            lines.append(out.text)
+        elif out.output_type == "error":
+            lines.append(f"{out.ename}: {out.evalue}\n")
+        elif out.output_type in ("execute_result", "display_data"):
+            lines.append(str(out.get("data", {}).get("text/plain", "")) + "\n")
+    return "".join(lines)[-4000:]
+
+
+class TrustedScoring(NbGraderPreprocessor):
+    """Write each test cell's verdict from collected answers and expected outputs."""
+
+    course_root = Unicode("").tag(config=True)
+
+    def preprocess(self, nb, resources):
+        info = resources["nbgrader"]
+        course = Course.at(self.course_root)
+        assignment, student, notebook = info["assignment"], info["student"], info["notebook"]
+        hidden = course.hidden(assignment, notebook)
+        manifest_path = hidden / "manifest.json"
+        if not manifest_path.exists():
+            return nb, resources
+        manifest = json.loads(manifest_path.read_text())
+        answers = course.answers(student, assignment, notebook)
+        sources = {c.metadata.get("nbgrader", {}).get("grade_id"): c.source for c in nb.cells}
+        tests = {}
+        for cell in nb.cells:
+            test_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+            if test_id not in manifest["tests"]:
+                continue
+            entry = manifest["tests"][test_id]
+            violations = find_banned(sources.get(entry["solution"], ""), entry["banned"])
+            verdicts = []
+            for case in entry["cases"]:
+                if violations:
+                    problem = "not run: the solution " + "; ".join(violations)
+                else:
+                    problem = judge_case(answers / test_id / case["id"], hidden / "expected" / test_id / case["id"])
+                verdicts.append(CaseVerdict(case["id"], case["label"], problem is None, problem or "passed"))
+            if violations:
+                ledger.add_reason(course, assignment, student, notebook,
+                                  f"{entry['solution']}: " + "; ".join(violations))
+            passed = sum(v.passed for v in verdicts)
+            score = round(entry["points"] * passed / len(verdicts), 2)
+            tests[test_id] = {"score": score, "max": entry["points"], "passed": passed,
+                              "total": len(verdicts), "cases": [asdict(v) for v in verdicts]}
+            cell.outputs = self._verdict_outputs(cell.outputs, verdicts, score)
+        ledger.set_tests(course, assignment, student, notebook, tests)
+        return nb, resources
+
+    @staticmethod
+    def _verdict_outputs(outputs, verdicts, score):
+        visible = _visible_text(outputs)
+        report = [f"Graded on {len(verdicts)} cases: {sum(v.passed for v in verdicts)} passed."]
+        report += [f"  {'ok  ' if v.passed else 'FAIL'} {v.label}: {v.message}" for v in verdicts]
+        text = ("Your check printed:\n" + visible + "\n" if visible.strip() else "") + "\n".join(report) + "\n"
+        result = [new_output("stream", name="stdout", text=text)]
+        if score == 0:
+            result.append(new_output("error", ename="NoCasesPassed", evalue="no hidden case passed",
+                                     traceback=["no hidden case passed"]))
+        else:
+            result.append(new_output("execute_result", data={"text/plain": repr(score)}, execution_count=None))
+        return result

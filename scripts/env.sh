@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Idempotent set-up: Debian packages, the project venv and the student venv.
+# Each step is skipped when its stamp is newer than the files it was built from.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEBIAN_PACKAGES=(bubblewrap)
+PYTHON=${PYTHON:-python3}
+
+missing=()
+for pkg in "${DEBIAN_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "env: installing Debian packages: ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  else
+    echo "env: missing Debian packages: ${missing[*]}" >&2
+    echo "env: run as root: apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+# The project venv: solutions and autograder installed editable, plus the tools.
+if [ ! -f .venv/.stamp ] || [ pyproject.toml -nt .venv/.stamp ]; then
+  echo "env: building .venv"
+  [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
+  .venv/bin/pip install -q --disable-pip-version-check -e . 2>&1 | grep -v "is ignored: it is neither" || true
+  .venv/bin/pip check >/dev/null
+  touch .venv/.stamp
+fi
+
+# The student venv: exactly the release's requirements, so neither solutions
+# nor autograder can be imported by a kernel that runs here.
+if [ ! -f .venv-student/.stamp ] || [ exercises/requirements.txt -nt .venv-student/.stamp ]; then
+  echo "env: building .venv-student"
+  [ -x .venv-student/bin/python ] || "$PYTHON" -m venv .venv-student
+  .venv-student/bin/pip install -q --disable-pip-version-check -r exercises/requirements.txt 2>&1 | grep -v "is ignored: it is neither" || true
+  # Checked from / so that the repository itself is not on sys.path.
+  student_python=$PWD/.venv-student/bin/python
+  if (cd / && "$student_python" -c "import solutions" 2>/dev/null) || (cd / && "$student_python" -c "import autograder" 2>/dev/null); then
+    echo "env: the student venv can import solutions or autograder" >&2
+    exit 1
+  fi
+  touch .venv-student/.stamp
+fi
