@@ -44,6 +44,6 @@ def equalize_histogram_cases(rng):
     cases.append(Call("rounding ties, L=7", (tie,), {"levels": 7}, exact_dtype=True))
     camera = data.camera()[::4, ::4]
     cases.append(Call("8-bit photo (camera)", (camera,), {"levels": 256}, exact_dtype=True))
-    moon = data.moon()[::4, ::4]
-    cases.append(Call("8-bit photo, low contrast (moon)", (moon,), {"levels": 256}, exact_dtype=True))
+    coins = data.coins()[::4, ::4]
+    cases.append(Call("8-bit photo (coins)", (coins,), {"levels": 256}, exact_dtype=True))
     return cases

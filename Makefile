@@ -1,0 +1,44 @@
+# CV Companion. Quick start on a fresh machine: `make demo`, then `make test`.
+VENV := .venv
+PY := $(VENV)/bin/python
+# nbgrader's Gradebook runs `alembic`, and jupyter-book runs kernels: our bin/ first.
+export PATH := $(abspath $(VENV)/bin):$(PATH)
+COURSE ?= course
+ASSIGNMENT ?= ch3-histeq
+JB_FLAGS := -W -n --keep-going
+
+.PHONY: env demo test book release build grade sample-class feedback export clean
+
+env:
+	@bash scripts/env.sh
+
+build: env
+	$(PY) -m autograder build --course $(COURSE)
+
+release: build
+	$(PY) -m autograder release --course $(COURSE)
+
+# The book links to the student notebooks, so it is built after the release.
+book: release
+	$(VENV)/bin/jupyter-book build . $(JB_FLAGS)
+
+sample-class: release
+	$(PY) -m autograder sample-class $(ASSIGNMENT) --course $(COURSE)
+
+grade: sample-class
+	$(PY) -m autograder grade $(ASSIGNMENT) --course $(COURSE)
+
+feedback: env
+	$(PY) -m autograder feedback $(ASSIGNMENT) --course $(COURSE)
+
+export: env
+	$(PY) -m autograder export --course $(COURSE)
+
+demo: book grade
+
+# pytest's exit code 5 (no tests collected) is a failure too: it exits non-zero.
+test: env
+	$(PY) -m pytest -n 2 --dist loadgroup
+
+clean:
+	rm -rf _build $(COURSE)

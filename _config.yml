@@ -1,0 +1,63 @@
+# Jupyter Book 1.x configuration (the book sits at the repository root).
+title: CV Companion
+author: The CV Companion authors
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+# Never let Sphinx walk into the venvs, generated course folders or the reference.
+exclude_patterns:
+  - .venv
+  - .venv-student
+  - _build
+  - course
+  - solutions
+  - exercises
+  - autograder
+  - tests
+  - benchmarks
+  - scripts
+  - "**.ipynb_checkpoints"
+  - README.md
+  - CONTRIBUTING.md
+
+execute:
+  execute_notebooks: cache
+  timeout: 300
+  raise_on_error: true
+  exclude_patterns: []
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  use_edit_page_button: false
+
+launch_buttons:
+  notebook_interface: none
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  config:
+    # Literal numbering as in the lecture notes: "Figure 3.5", "(3.5)".
+    numfig: false
+    math_numfig: false
+    math_number_all: false
+    # No page sources and no download button: pages may use `solutions` in removed cells.
+    html_copy_source: false
+    html_show_sourcelink: false
+    html_theme_options:
+      use_download_button: false
+      use_fullscreen_button: false
+    nb_merge_streams: true
+    # Markdown printed by cells (the worked tables) is parsed as MyST, with tables and math.
+    nb_render_markdown_format: myst
+    suppress_warnings: ["mystnb.unknown_mime_type"]

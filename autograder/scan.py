@@ -1,0 +1,120 @@
+"""The one scan for reference code and hidden data in student-facing files.
+
+Reference code is every pair of consecutive body statements of a function in
+``solutions/`` (docstrings dropped), compared with comments and all white
+space removed and quotes unified, so that syntax highlighting, HTML escaping
+and re-indentation do not hide a copy. Hidden data are the expected answers
+of numeric-answer exercises.
+"""
+from __future__ import annotations
+
+import ast
+import html
+import io
+import json
+import re
+import tokenize
+from dataclasses import dataclass
+from pathlib import Path
+
+from .paths import REPO
+
+_TAG = re.compile(r"<[^>]+>")
+
+
+def squash(code: str) -> str:
+    """Code without comments, white space or quote style."""
+    try:
+        tokens = [t for t in tokenize.generate_tokens(io.StringIO(code).readline)
+                  if t.type not in (tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE,
+                                    tokenize.INDENT, tokenize.DEDENT)]
+        code = "".join(t.string for t in tokens)
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        code = re.sub(r"#[^\n]*", "", code)
+    return re.sub(r"\s+", "", code).replace('"', "'")
+
+
+def squash_text(text: str) -> str:
+    """Visible text of HTML or notebook JSON, squashed like code."""
+    text = html.unescape(_TAG.sub("", text))
+    return re.sub(r"\s+", "", text).replace('"', "'").replace("\\n", "").replace("\\'", "'")
+
+
+def _bodies(tree: ast.AST):
+    """Every statement list inside a function (its body and nested blocks)."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for inner in ast.walk(node):
+                for name in ("body", "orelse", "finalbody"):
+                    block = getattr(inner, name, None)
+                    if isinstance(block, list) and block and isinstance(block[0], ast.stmt):
+                        yield block
+
+
+def _is_docstring(stmt: ast.stmt) -> bool:
+    return isinstance(stmt, ast.Expr) and isinstance(stmt.value, ast.Constant) and isinstance(stmt.value.value, str)
+
+
+def reference_windows(package: Path = REPO / "solutions") -> dict[str, str]:
+    """Squashed pairs of consecutive reference statements -> where they come from."""
+    windows = {}
+    for path in sorted(package.rglob("*.py")):
+        source = path.read_text()
+        tree = ast.parse(source)
+        for block in _bodies(tree):
+            stmts = [s for s in block if not _is_docstring(s)]
+            for a, b in zip(stmts, stmts[1:]):
+                text = squash(ast.get_source_segment(source, a) + "\n" + ast.get_source_segment(source, b))
+                windows[text] = f"{path.relative_to(package.parent)}:{a.lineno}"
+    return windows
+
+
+@dataclass
+class Finding:
+    file: str
+    where: str
+
+
+def student_facing_files(roots) -> list[Path]:
+    files = []
+    for root in roots:
+        root = Path(root)
+        files += [p for p in sorted(root.rglob("*")) if p.is_file() and p.suffix in
+                  {".ipynb", ".html", ".py", ".txt", ".md", ".js", ".json", ".inv"}]
+    return files
+
+
+def scan(roots, windows: dict[str, str] | None = None, secrets=()) -> list[Finding]:
+    """Return a finding for every reference window or secret found under ``roots``."""
+    windows = reference_windows() if windows is None else windows
+    findings = []
+    for path in student_facing_files(roots):
+        raw = path.read_text(errors="replace")
+        if path.suffix == ".ipynb":
+            nb = json.loads(raw)
+            raw = "\n".join("".join(c.get("source", "")) + json.dumps(c.get("outputs", [])) for c in nb["cells"])
+        text = squash_text(raw)
+        for window, where in windows.items():
+            if window in text:
+                findings.append(Finding(str(path), f"reference code from {where}"))
+        for secret in secrets:
+            if secret in text:
+                findings.append(Finding(str(path), f"hidden data {secret[:40]}"))
+    return findings
+
+
+def hidden_answer_secrets(course) -> list[str]:
+    """Squashed literals of the expected answers of numeric-answer exercises."""
+    import numpy as np
+
+    secrets = []
+    for manifest in sorted(Path(course.root, "hidden").rglob("manifest.json")):
+        data = json.loads(manifest.read_text())
+        for test_id, entry in data["tests"].items():
+            if entry["kind"] != "answers":
+                continue
+            for case in entry["cases"]:
+                value = np.load(manifest.parent / "expected" / test_id / case["id"] / "0.npy")
+                if value.size >= 4:
+                    secrets.append(squash(repr(value.tolist())))
+    return secrets

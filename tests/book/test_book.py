@@ -1,0 +1,99 @@
+"""The book: a strict build, the worked example, alt text, scans, our own words."""
+import html
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from autograder.paths import REPO, Course
+from autograder.scan import hidden_answer_secrets, scan
+
+from ..conftest import run_autograder
+from .wording import shared_runs
+
+pytestmark = pytest.mark.xdist_group("book")
+SEED = REPO.parent / "shared" / "seed" / "lecture-notes.txt"
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope="module")
+def built_book(tmp_path_factory):
+    # The download links point at the repository's course/release: build it first.
+    run_autograder("build")
+    run_autograder("release")
+    out = tmp_path_factory.mktemp("book")
+    env = {"PATH": f"{BIN}:/usr/bin:/bin", "HOME": str(out)}
+    proc = subprocess.run([str(BIN / "jupyter-book"), "build", str(REPO), "-W", "-n", "--keep-going",
+                           "--path-output", str(out)], capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
+    return out / "_build" / "html"
+
+
+def page(html_root, name):
+    return (html_root / "book" / "ch3" / f"{name}.html").read_text()
+
+
+def text_of(raw):
+    return re.sub(r"\s+", " ", html.unescape(re.sub(r"<[^>]+>", " ", raw)))
+
+
+def test_worked_table_rows_are_exact(built_book):
+    text = text_of(page(built_book, "histogram-equalisation"))
+    assert "Gray level 0 1 2 3 4 5 6 7" in text
+    assert "Number of pixels 0 0 0 6 14 5 0 0" in text
+    assert "Running sum 0 0 0 6 20 25 25 25" in text
+    assert "Running sum / total 0/25 0/25 0/25 6/25 20/25 25/25 25/25 25/25" in text
+    assert "Rounded (new level) 0 0 0 2 6 7 7 7" in text
+
+
+def test_equalised_image_is_shown(built_book):
+    raw = page(built_book, "histogram-equalisation")
+    for row in ["6 & 6 & 6 & 6 & 6", "2 & 6 & 7 & 6 & 2", "2 & 7 & 7 & 7 & 2"]:
+        assert row in html.unescape(raw)
+
+
+def test_images_have_real_alt_text(built_book):
+    for path in built_book.rglob("*.html"):
+        for img in re.findall(r"<img[^>]*>", path.read_text()):
+            alt = re.search(r'alt="([^"]*)"', img)
+            assert alt and len(alt.group(1).split()) >= 5, (path.name, img[:120])
+            assert not re.search(r"\.(png|jpe?g|svg)\b", alt.group(1)), img[:120]
+
+
+def test_figures_carry_the_notes_numbers(built_book):
+    text = text_of(page(built_book, "histogram-equalisation"))
+    assert "Figure 3.5: Result of histogram equalisation" in text
+    assert "3.2.3 Histogram Equalisation" in text
+
+
+def test_no_page_sources_and_no_download_button(built_book):
+    assert not (built_book / "_sources").exists()
+    raw = page(built_book, "histogram-equalisation")
+    assert "btn-download-source-button" not in raw and "btn-download-pdf-button" not in raw
+    downloads = sorted(p.name for p in (built_book / "_downloads").rglob("*") if p.is_file())
+    assert downloads == ["histogram_equalisation.ipynb"]
+
+
+def test_download_is_the_student_release(built_book):
+    (nb,) = (built_book / "_downloads").rglob("*.ipynb")
+    assert nb.read_bytes() == (Course.at(None).release("ch3-histeq") / nb.name).read_bytes()
+
+
+def test_scan_finds_no_reference_code_in_the_html(built_book):
+    assert scan([built_book], secrets=hidden_answer_secrets(Course.at(None))) == []
+
+
+def test_book_text_is_in_our_own_words():
+    seed = SEED.read_text()
+    for path in sorted((REPO / "book").rglob("*.md")):
+        assert shared_runs(path.read_text(), seed) == [], path
+
+
+def test_own_words_positive_control():
+    seed = SEED.read_text()
+    copied = "As we saw, the parameters can also be spatially varying, a(x) and b(x), to create effects like a graded density filter."
+    assert shared_runs(copied, seed)
+    hyphenated = "The raw data from a camera's sensor is often not in an ideal state for either human viewing or ma-\nchine analysis."
+    assert shared_runs(hyphenated, seed)
