@@ -42,3 +42,8 @@ test: env
 
 clean:
 	rm -rf _build $(COURSE)
+
+# Full benchmark: ratios against scikit-image / scipy, recorded in benchmarks/results.md.
+.PHONY: bench
+bench: env
+	$(PY) -m benchmarks.harness

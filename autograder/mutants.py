@@ -22,9 +22,22 @@ class Mutant:
         return source.replace(self.find, self.replace)
 
 
-def catalogue(assignment: str) -> list[Mutant]:
+def _module(assignment: str):
     path = EXERCISES / assignment / "mutants.py"
     spec = importlib.util.spec_from_file_location(f"cvc_mutants_{assignment.replace('-', '_')}", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return list(module.MUTANTS)
+    return module
+
+
+def catalogue(assignment: str) -> list[Mutant]:
+    """The assignment's mutants (``MUTANTS`` in its ``mutants.py``)."""
+    return list(_module(assignment).MUTANTS)
+
+
+def no_visible_passing(assignment: str) -> dict[str, str]:
+    """Solution cells for which no mutant can pass the visible check, with the reason why.
+
+    ``NO_VISIBLE_PASSING = {"grade-id": "why"}`` in ``mutants.py``; empty by default.
+    """
+    return dict(getattr(_module(assignment), "NO_VISIBLE_PASSING", {}))

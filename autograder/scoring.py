@@ -148,8 +148,12 @@ class TrustedScoring(NbGraderPreprocessor):
                                   f"{entry['solution']}: " + "; ".join(violations))
             passed = sum(v.passed for v in verdicts)
             score = round(entry["points"] * passed / len(verdicts), 2)
+            # Whether the student's own run of the visible check raised: kept for
+            # feedback and for the mutant tests, never used for the score.
+            visible_ok = not any(o.output_type == "error" for o in cell.outputs)
             tests[test_id] = {"score": score, "max": entry["points"], "passed": passed,
-                              "total": len(verdicts), "cases": [asdict(v) for v in verdicts]}
+                              "total": len(verdicts), "visible_check_passed": visible_ok,
+                              "cases": [asdict(v) for v in verdicts]}
             cell.outputs = self._verdict_outputs(cell.outputs, verdicts, score)
         ledger.set_tests(course, assignment, student, notebook, tests)
         return nb, resources

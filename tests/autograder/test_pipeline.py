@@ -8,7 +8,6 @@ import pytest
 
 from autograder import ledger
 from autograder.grade import result_of
-from autograder.mutants import catalogue
 from autograder.paths import EXERCISES, STUDENT_PYTHON
 from autograder.sample_class import cell_by_id, solved_notebook, write_submission
 from autograder.scan import hidden_answer_secrets, reference_windows, scan
@@ -105,24 +104,6 @@ def test_source_notebook_scores_full_with_solutions_unimportable(released_course
     run_autograder("grade", ASSIGNMENT, "--student", "source-as-submitted", course=course)
     r = scores(course, "source-as-submitted")
     assert r.auto_score == r.auto_max == 10
-
-
-@pytest.mark.parametrize("mutant", catalogue(ASSIGNMENT), ids=lambda m: m.name)
-def test_every_mutant_is_caught(released_course, mutant):
-    course = released_course
-    nb = solved_notebook(course, ASSIGNMENT, NOTEBOOK)
-    cell = cell_by_id(nb, mutant.grade_id)
-    cell.source = mutant.apply(cell.source)
-    student = f"mutant-{mutant.name}"
-    write_submission(course, student, ASSIGNMENT, NOTEBOOK, nb)
-    run_autograder("grade", ASSIGNMENT, "--student", student, course=course)
-    manifest = json.loads((course.hidden(ASSIGNMENT, NOTEBOOK) / "manifest.json").read_text())
-    tests = verdicts_of(course, student)
-    for test_id, entry in manifest["tests"].items():
-        if entry["solution"] == mutant.grade_id:
-            assert tests[test_id]["passed"] < tests[test_id]["total"], test_id
-            visible = next(c for c in tests[test_id]["cases"] if c["label"] == "the notes' 5x5 example")
-            assert visible["passed"] == mutant.passes_visible
 
 
 def test_scan_finds_no_reference_code_or_hidden_answers_in_the_release(released_course):

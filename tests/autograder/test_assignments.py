@@ -1,0 +1,106 @@
+"""Every assignment, generically: reference 100 %, release 0, every mutant caught.
+
+Each submission is graded in the student venv (``solutions`` unimportable),
+and its points are decided by the trusted side from hidden cases.
+"""
+import json
+
+import nbformat
+import pytest
+
+from autograder import ledger
+from autograder.build import assignments
+from autograder.exercise import build_notebook
+from autograder.grade import result_of
+from autograder.mutants import catalogue, no_visible_passing
+from autograder.paths import EXERCISES
+from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+
+from ..conftest import run_autograder
+
+pytestmark = pytest.mark.xdist_group("assignments")
+ASSIGNMENTS = assignments()
+
+
+def notebooks(course, assignment):
+    return sorted(p.stem for p in course.release(assignment).glob("*.ipynb"))
+
+
+@pytest.fixture(scope="module")
+def graded(released_course):
+    """Grade, per assignment, the reference, the release and one submission per mutant."""
+    course = released_course
+    plan = {}
+    for assignment in ASSIGNMENTS:
+        students = []
+        for name in notebooks(course, assignment):
+            # A student submits every notebook; only the one under test differs.
+            def submit(student, changed):
+                for other in notebooks(course, assignment):
+                    nb = changed if other == name else solved_notebook(course, assignment, other)
+                    folder = course.submitted(student, assignment)
+                    folder.mkdir(parents=True, exist_ok=True)
+                    nbformat.write(nb, folder / f"{other}.ipynb")
+                students.append(student)
+
+            submit(f"ref-{name}", solved_notebook(course, assignment, name))
+            submit(f"release-{name}", release_notebook(course, assignment, name))
+            for mutant in catalogue(assignment):
+                nb = solved_notebook(course, assignment, name)
+                try:
+                    cell = cell_by_id(nb, mutant.grade_id)
+                except StopIteration:
+                    continue
+                cell.source = mutant.apply(cell.source)
+                submit(f"mut-{mutant.name}", nb)
+                plan.setdefault(assignment, {})[mutant.name] = (name, mutant)
+        args = sum([["--student", s] for s in students], [])
+        run_autograder("grade", assignment, *args, course=course)
+    return course, plan
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_reference_scores_full_marks(graded, assignment):
+    course, _ = graded
+    for name in notebooks(course, assignment):
+        r = result_of(course, assignment, f"ref-{name}")
+        data = ledger.read(course, assignment, f"ref-{name}")["notebooks"][name]
+        assert r.auto_max > 0
+        assert all(t["passed"] == t["total"] for t in data["tests"].values()), data["tests"]
+        assert data["reasons"] == []
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_release_scores_zero_without_errors(graded, assignment):
+    course, _ = graded
+    for name in notebooks(course, assignment):
+        data = ledger.read(course, assignment, f"release-{name}")["notebooks"][name]
+        assert all(t["score"] == 0 for t in data["tests"].values())
+        assert data["reasons"] == []
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_every_mutant_is_caught(graded, assignment):
+    course, plan = graded
+    assert plan.get(assignment), f"{assignment} has no mutants"
+    for mutant_name, (name, mutant) in plan[assignment].items():
+        manifest = json.loads((course.hidden(assignment, name) / "manifest.json").read_text())
+        tests = ledger.read(course, assignment, f"mut-{mutant_name}")["notebooks"][name]["tests"]
+        mine = [t for t, e in manifest["tests"].items() if e["solution"] == mutant.grade_id]
+        assert mine, mutant_name
+        assert any(tests[t]["passed"] < tests[t]["total"] for t in mine), f"{mutant_name} not caught"
+        assert all(tests[t]["visible_check_passed"] == mutant.passes_visible for t in mine), mutant_name
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_each_exercise_has_a_mutant_passing_the_visible_check(assignment):
+    excused = no_visible_passing(assignment)
+    mutants = catalogue(assignment)
+    for md in sorted((EXERCISES / assignment).glob("*.md")):
+        built = build_notebook(md, assignment)
+        for spec in built.tests:
+            if spec.kind != "call":
+                continue
+            mine = [m for m in mutants if m.grade_id == spec.solution_id]
+            assert mine, f"{spec.solution_id} has no mutant"
+            assert any(m.passes_visible for m in mine) or spec.solution_id in excused, spec.solution_id

@@ -1,0 +1,11 @@
+"""The benchmarks in their --smoke size: every row is produced (no timing asserted)."""
+from benchmarks.harness import bench_modules, measure, table
+
+
+def test_every_benchmark_row_runs_in_smoke_size():
+    results = measure(size=32, repeats=1)
+    assert len(results) >= len(bench_modules())
+    text = table(results, 32)
+    for m in results:
+        assert m.ours_s > 0 and m.theirs_s > 0
+        assert f"| {m.row.name} |" in text
