@@ -13,7 +13,7 @@ from traitlets.config import Config
 
 from .kernel import StudentExecute
 from .paths import Course
-from .preprocessors import RebuildFromRelease, StubClearSolutions
+from .preprocessors import RebuildFromRelease, ReplayExecuted, StubClearSolutions
 from .scoring import TrustedScoring
 
 COURSE_ID = "cv-companion"
@@ -21,10 +21,18 @@ COURSE_ID = "cv-companion"
 
 @dataclass(frozen=True)
 class GradingSettings:
-    """Time limits of one grading run."""
+    """Limits and switches of one grading run (the defaults are the normal profile)."""
 
     cell_timeout: int = 60
+    notebook_timeout: int = 900
     case_seconds: float = 10.0
+    sandbox: bool = True
+    memory_bytes: int = 2 * 1024**3
+    max_pids: int = 64
+    cpu_seconds: int = 600
+    file_bytes: int = 64 * 1024**2
+    max_output_bytes: int = 2_000_000
+    db_url: str | None = None
 
 
 # Release: nbgrader's own list, with our stub-aware ClearSolutions in its place.
@@ -43,10 +51,16 @@ SANITIZE_STAGES = [
 
 # Autograde: run in the student venv and collect answers, then decide every
 # test cell's points on the trusted side, then let nbgrader save them.
-AUTOGRADE_STAGES = [
-    StudentExecute, TrustedScoring, nbp.IgnorePattern, ClearMetadataPreprocessor,
-    nbp.LimitOutput, nbp.SaveAutoGrades, nbp.AssignLatePenalties, nbp.CheckCellMetadata,
+EXECUTE_STAGES = [StudentExecute, TrustedScoring]
+SAVE_STAGES = [
+    nbp.IgnorePattern, ClearMetadataPreprocessor, nbp.LimitOutput, nbp.SaveAutoGrades,
+    nbp.AssignLatePenalties, nbp.CheckCellMetadata,
 ]
+# One process per submission (formgrader's "autograde" button uses this list).
+AUTOGRADE_STAGES = EXECUTE_STAGES + SAVE_STAGES
+# `grade --jobs N`: kernels run in parallel workers (EXECUTE_STAGES), then one
+# process replays their results and is the only one to write the gradebook.
+REPLAY_STAGES = [ReplayExecuted] + SAVE_STAGES
 
 
 def configure(c: Config, course: Course, settings: GradingSettings = GradingSettings()) -> Config:
@@ -56,9 +70,18 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.GenerateAssignment.preprocessors = RELEASE_STAGES
     c.Autograde.sanitize_preprocessors = SANITIZE_STAGES
     c.Autograde.autograde_preprocessors = AUTOGRADE_STAGES
+    if settings.db_url:
+        c.CourseDirectory.db_url = settings.db_url
     c.StudentExecute.timeout = settings.cell_timeout
+    c.StudentExecute.notebook_timeout = settings.notebook_timeout
     c.StudentExecute.case_seconds = settings.case_seconds
-    for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease"):
+    c.StudentExecute.sandbox = settings.sandbox
+    c.StudentExecute.memory_bytes = settings.memory_bytes
+    c.StudentExecute.max_pids = settings.max_pids
+    c.StudentExecute.cpu_seconds = settings.cpu_seconds
+    c.StudentExecute.file_bytes = settings.file_bytes
+    c.StudentExecute.max_output_bytes = settings.max_output_bytes
+    for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease", "ReplayExecuted"):
         c[name].course_root = str(course.root)
     return c
 

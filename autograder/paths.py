@@ -58,6 +58,9 @@ class Course:
     def staged(self, student: str = "", assignment: str = "") -> Path:
         return self.root / "grading" / "staged" / student / assignment
 
+    def executed(self, student: str = "", assignment: str = "") -> Path:
+        return self.root / "grading" / "executed" / student / assignment
+
     def answers(self, student: str, assignment: str, notebook: str) -> Path:
         return self.root / "grading" / "answers" / student / assignment / notebook
 
