@@ -63,6 +63,8 @@ class KernelBox:
     answers: Path
     python: Path
     limits: Limits = field(default_factory=Limits)
+    # Only the sandbox tests turn this off, to show the remount probe succeeds without it.
+    cap_drop: bool = True
     ident: str = field(default_factory=lambda: f"cvc-{uuid.uuid4().hex[:12]}")
 
     @property
@@ -149,7 +151,7 @@ class KernelBox:
     def bwrap_args(self, env: dict[str, str]) -> list[str]:
         base = Path(os.path.realpath(self.python)).parent.parent  # the interpreter's prefix
         venv = self.python.parent.parent
-        args = [bwrap_path(), "--cap-drop", "ALL", "--unshare-all", "--unshare-pid",
+        args = [bwrap_path(), *(["--cap-drop", "ALL"] if self.cap_drop else []), "--unshare-all", "--unshare-pid",
                 "--die-with-parent", "--new-session", "--clearenv",
                 "--ro-bind", "/usr", "/usr",
                 "--symlink", "usr/lib", "/lib", "--symlink", "usr/lib64", "/lib64",
@@ -165,6 +167,8 @@ class KernelBox:
                  "--ro-bind", str(self.inputs), str(self.inputs),
                  "--bind", str(self.ipc), str(self.ipc),
                  "--bind", str(self.answers), str(self.answers),
+                 # The sandbox's own root (a tmpfs holding the mount points) is read-only too.
+                 "--remount-ro", "/",
                  "--chdir", str(self.work)]
         for key, value in env.items():
             args += ["--setenv", key, value]
