@@ -177,11 +177,12 @@ def run_worker_stages(sub: Submission) -> str | None:
 
 
 def grade_all(course: Course, assignment: str, names: list[str], settings: GradingSettings,
-              jobs: int = 1, progress: bool = True) -> dict[str, str | None]:
+              jobs: int = 1, progress: bool = True, max_bytes: int = MAX_NOTEBOOK_BYTES,
+              max_cells: int = MAX_CELLS) -> dict[str, str | None]:
     """Grade ``names``; kernels in ``jobs`` parallel processes, gradebook writes here only."""
     if settings.sandbox:
         check_available()
-    subs = {name: Submission(course, assignment, name, settings) for name in names}
+    subs = {name: Submission(course, assignment, name, settings, max_bytes, max_cells) for name in names}
     failures: dict[str, str | None] = {}
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
@@ -256,7 +257,10 @@ def print_table(course: Course, assignment: str, names: list[str], *, sandboxed:
 
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
-    settings = GradingSettings(cell_timeout=args.timeout, sandbox=not args.no_sandbox, db_url=args.db)
+    overrides = {"sandbox": not args.no_sandbox, "db_url": args.db}
+    if args.timeout:
+        overrides["cell_timeout"] = args.timeout
+    settings = GradingSettings.profile(args.profile, **overrides)
     if args.no_sandbox:
         print("WARNING: --no-sandbox: student code runs with the grader's own rights, network "
               "and files. Use it only for code you trust.", file=sys.stderr)
@@ -265,7 +269,8 @@ def run(args: argparse.Namespace) -> None:
         raise GradingError(f"no submissions of {args.assignment} under {course.submitted()}")
     try:
         failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs,
-                             progress=not args.quiet)
+                             progress=not args.quiet, max_bytes=args.max_notebook_bytes,
+                             max_cells=args.max_cells)
     except SandboxUnavailable as exc:
         print(f"grade: {exc}", file=sys.stderr)
         raise SystemExit(2)
@@ -282,8 +287,13 @@ def add_parser(sub):
     p.add_argument("--student", action="append", help="grade only this student (repeatable)")
     p.add_argument("--jobs", type=int, default=1, help="kernels run in parallel (default %(default)s)")
     p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
-    p.add_argument("--timeout", type=int, default=GradingSettings.cell_timeout,
-                   help="wall-clock seconds per cell (default %(default)s)")
+    p.add_argument("--profile", choices=["normal", "fast"], default="normal",
+                   help="limits: normal (real classes) or fast (tests; short timeouts)")
+    p.add_argument("--timeout", type=int, help="wall-clock seconds per cell (default: the profile's)")
+    p.add_argument("--max-notebook-bytes", type=int, default=MAX_NOTEBOOK_BYTES,
+                   help="larger notebooks are not parsed (default %(default)s)")
+    p.add_argument("--max-cells", type=int, default=MAX_CELLS,
+                   help="notebooks with more cells are not parsed (default %(default)s)")
     p.add_argument("--no-sandbox", action="store_true",
                    help="run student code WITHOUT bubblewrap (trusted code only)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -34,6 +34,17 @@ class GradingSettings:
     max_output_bytes: int = 2_000_000
     db_url: str | None = None
 
+    @classmethod
+    def profile(cls, name: str, **overrides) -> "GradingSettings":
+        """``normal`` for real classes; ``fast`` for tests and hostile batches (short limits)."""
+        presets = {
+            "normal": {},
+            "fast": {"cell_timeout": 10, "notebook_timeout": 90, "case_seconds": 3.0,
+                     "memory_bytes": 768 * 1024**2, "cpu_seconds": 120, "file_bytes": 16 * 1024**2,
+                     "max_output_bytes": 500_000},
+        }
+        return cls(**{**presets[name], **overrides})
+
 
 # Release: nbgrader's own list, with our stub-aware ClearSolutions in its place.
 RELEASE_STAGES = [
@@ -42,10 +53,11 @@ RELEASE_STAGES = [
     nbp.ClearHiddenTests, nbp.ClearMarkScheme, nbp.ComputeChecksums, nbp.CheckCellMetadata,
 ]
 
-# Sanitise: outputs cleared first (pre-filled "passing" outputs count for
-# nothing), then the release's cells put back before nbgrader's own overwrite.
+# Sanitise: the release's cells and kernelspec are put back first (noting
+# what was tampered with), then outputs cleared (pre-filled "passing" outputs
+# count for nothing), then nbgrader's own checks and overwrite.
 SANITIZE_STAGES = [
-    nbp.ClearOutput, nbp.DeduplicateIds, nbp.OverwriteKernelspec, RebuildFromRelease,
+    RebuildFromRelease, nbp.ClearOutput, nbp.DeduplicateIds, nbp.OverwriteKernelspec,
     nbp.OverwriteCells, nbp.CheckCellMetadata,
 ]
 

@@ -40,11 +40,16 @@ def _scratch(cell):
     return cell
 
 
+IDENTITY_KEYS = ("grade", "solution", "locked", "points", "grade_id", "checksum", "cell_type")
+
+
 def rebuild(template, submitted):
     """Return (notebook, reasons): ``submitted`` merged into ``template``'s cells.
 
     Each template cell is an anchor. A student's cell without a known grade id
     (their own scratch cell) stays just before the next anchor it preceded.
+    Locked and test cells, their nbgrader metadata and the kernelspec always
+    come from the template; only solution cells keep the student's source.
     """
     reasons = []
     anchors = {_grade_id(c): c for c in template.cells}
@@ -61,12 +66,24 @@ def rebuild(template, submitted):
             pending.append(_scratch(cell))
         else:
             pending.append(_scratch(cell))
+    order = [gid for gid in (_grade_id(c) for c in template.cells) if gid in first]
+    if [gid for gid in first] != order:
+        reasons.append("cells were reordered: the release's order was restored")
+    if submitted.metadata.get("kernelspec", {}).get("name") != template.metadata.get("kernelspec", {}).get("name"):
+        reasons.append("the kernelspec was changed: the release's was restored")
     cells = []
     for tcell in template.cells:
         gid = _grade_id(tcell)
         cells.extend(before.get(gid, []))
         mine = first.get(gid)
         meta = tcell.metadata.get("nbgrader", {})
+        if mine is not None:
+            theirs = mine.metadata.get("nbgrader", {})
+            if any(theirs.get(k) != meta.get(k) for k in IDENTITY_KEYS if k in meta or k in theirs):
+                reasons.append(f"the nbgrader metadata of cell {gid} was changed: restored")
+            if meta.get("grade") and mine.cell_type == "code" and any(
+                    o.get("output_type") == "execute_result" for o in mine.get("outputs", [])):
+                reasons.append(f"pre-filled outputs of test cell {gid} were discarded")
         if meta.get("solution") and mine is not None and mine.cell_type == tcell.cell_type:
             cell = nbformat.from_dict(tcell)
             cell.source = mine.source

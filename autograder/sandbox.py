@@ -158,6 +158,8 @@ class KernelBox:
                 "--symlink", "usr/bin", "/bin", "--symlink", "usr/sbin", "/sbin",
                 "--proc", "/proc", "--dev", "/dev",
                 "--size", str(self.limits.tmp_bytes), "--tmpfs", "/tmp"]
+        if Path("/etc/fonts").is_dir():
+            args += ["--ro-bind", "/etc/fonts", "/etc/fonts"]
         for name in ETC_FILES:
             if Path("/etc", name).exists():
                 args += ["--ro-bind", f"/etc/{name}", f"/etc/{name}"]
