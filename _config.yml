@@ -34,6 +34,11 @@ parse:
     - deflist
     - substitution
 
+# sphinx-jupyterbook-latex would force numfig on (automatic "Fig. N"): the book
+# keeps the notes' literal numbers instead.
+latex:
+  use_jupyterbook_latex: false
+
 html:
   use_issues_button: false
   use_repository_button: false

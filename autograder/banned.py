@@ -84,3 +84,44 @@ def find_banned(source: str, banned=()) -> list[str]:
             if _matches(name, bad):
                 problems.add(f"uses {bad} (banned in this exercise)")
     return sorted(problems)
+
+
+def _ipython_to_python(source: str) -> str:
+    """IPython cell syntax (magics, ``!cmd``) as the Python the kernel would run."""
+    try:
+        from IPython.core.inputtransformer2 import TransformerManager
+    except ImportError:  # only the grader's venv runs this; IPython comes with ipykernel
+        return source
+    return TransformerManager().transform_cell(source)
+
+
+def _magic_payloads(source: str) -> list[str]:
+    """Code hidden in magics: the string arguments of run_line_magic / run_cell_magic."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return []
+    found = []
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                and node.func.attr in ("run_line_magic", "run_cell_magic")):
+            found += [a.value for a in node.args[1:] if isinstance(a, ast.Constant) and isinstance(a.value, str)]
+    return found
+
+
+def find_banned_in_cells(sources, banned=()) -> list[str]:
+    """Check every cell the student wrote; a cell that does not parse runs nothing and is skipped.
+
+    Code inside magics (``%time expr``, ``%%timeit``) is checked as well.
+    """
+    problems: set[str] = set()
+    queue = [_ipython_to_python(s) for s in sources]
+    while queue:
+        code = queue.pop()
+        try:
+            ast.parse(code)
+        except SyntaxError:
+            continue
+        problems.update(find_banned(code, banned))
+        queue += [_ipython_to_python(p) for p in _magic_payloads(code)]
+    return sorted(problems)

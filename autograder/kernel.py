@@ -22,7 +22,7 @@ from jupyter_client.kernelspec import KernelSpec
 from jupyter_client.manager import AsyncKernelManager
 from jupyter_core.utils import run_sync
 from nbclient import NotebookClient
-from nbclient.exceptions import DeadKernelError
+from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbformat.v4 import new_code_cell, new_output
 from nbgrader.preprocessors import Execute
 from traitlets import Any, Bool, Float, Integer, Unicode
@@ -43,7 +43,6 @@ KERNEL_ENV = {
     "OMP_NUM_THREADS": "1",
     "OPENBLAS_NUM_THREADS": "1",
     "MKL_NUM_THREADS": "1",
-    "MPLBACKEND": "Agg",
     "MPLCONFIGDIR": "/tmp/matplotlib",
 }
 
@@ -175,14 +174,18 @@ class StudentExecute(Execute):
                     break
                 self.timeout = int(min(cell_timeout, remaining))
                 began = time.monotonic()
+                timed_out = False
                 try:
                     self.preprocess_cell(cell, resources, index)
                 except DeadKernelError:
                     ledger.add_reason(*self._where, f"the kernel died in cell {index + 1}; later cells did not run")
                     return
+                except CellTimeoutError:
+                    # nbclient gives up waiting for output when the kernel stays busy after the interrupt.
+                    timed_out = True
                 finally:
                     self.timeout = cell_timeout
-                if time.monotonic() - began >= min(cell_timeout, remaining) - 0.5:
+                if timed_out or time.monotonic() - began >= min(cell_timeout, remaining) - 0.5:
                     ledger.add_reason(*self._where, f"cell {index + 1} timed out after {cell_timeout} s")
                     try:
                         self._check_responsive()

@@ -8,6 +8,8 @@ cells are re-inserted, duplicates and foreign cells are demoted to scratch.
 """
 from __future__ import annotations
 
+import uuid
+
 import nbformat
 from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
 from traitlets import Unicode
@@ -37,6 +39,8 @@ def _scratch(cell):
     """A student's own cell: kept, but it carries no nbgrader identity."""
     cell = nbformat.from_dict(cell)
     cell.metadata.pop("nbgrader", None)
+    if "id" in cell:
+        cell.id = uuid.uuid4().hex[:8]  # a copy of a release cell must not share its id
     return cell
 
 

@@ -141,9 +141,13 @@ class KernelBox:
             return None
 
     def oom_killed(self) -> bool:
-        path = self._cgroup("memory") / "memory.failcnt"
+        """Whether the kernel hit its memory limit (the OOM killer ran, or usage reached it)."""
+        group = self._cgroup("memory")
         try:
-            return int(path.read_text()) > 0
+            control = dict(line.split() for line in (group / "memory.oom_control").read_text().splitlines())
+            if int(control.get("oom_kill", 0)) > 0:
+                return True
+            return int((group / "memory.failcnt").read_text()) > 0
         except (OSError, ValueError):
             return False
 

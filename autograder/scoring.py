@@ -9,6 +9,7 @@ hidden case (which could echo the inputs).
 """
 from __future__ import annotations
 
+import builtins
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -19,7 +20,7 @@ from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Unicode
 
 from . import ledger
-from .banned import find_banned
+from .banned import find_banned_in_cells
 from .paths import Course
 
 
@@ -29,6 +30,12 @@ class CaseVerdict:
     label: str
     passed: bool
     message: str
+
+
+# Exception names that may be shown as they are; any other name could carry data.
+KNOWN_EXCEPTIONS = {n for n in dir(builtins) if isinstance(getattr(builtins, n), type)
+                    and issubclass(getattr(builtins, n), BaseException)} | {
+    "gaierror", "herror", "timeout", "LinAlgError", "AxisError", "CheckFailed"}
 
 
 def _load_parts(folder: Path, count: int) -> list[np.ndarray]:
@@ -78,13 +85,17 @@ def judge_case(answer_dir: Path, expected_dir: Path) -> str | None:
     except (OSError, ValueError):
         return "no answer was collected (the kernel stopped or timed out first)"
     status = record.get("status") if isinstance(record, dict) else None
+    # Every message is chosen here from a fixed vocabulary: the record is written by
+    # the student's kernel, so none of its text (which could quote a hidden input) is shown.
     if status == "error":
-        # Only the exception type: its text could quote the hidden input.
-        return f"raised {str(record.get('error', '')).split(':')[0][:60]}"
+        name = str(record.get("error", "")).split(":")[0]
+        return f"raised {name}" if name in KNOWN_EXCEPTIONS else "raised an exception"
     if status == "timeout":
         return "took too long"
+    if status == "missing":
+        return "the function or variable is not defined"
     if status != "ok":
-        return str(record.get("error", "no usable answer"))[:200] if isinstance(record, dict) else "no usable answer"
+        return "an answer must be a numpy array or number"
     if record.get("structure") != meta["structure"]:
         return "returned a tuple" if meta["structure"] == "single" else "should return a tuple"
     count = meta["parts"]
@@ -128,14 +139,17 @@ class TrustedScoring(NbGraderPreprocessor):
             return nb, resources
         manifest = json.loads(manifest_path.read_text())
         answers = course.answers(student, assignment, notebook)
-        sources = {c.metadata.get("nbgrader", {}).get("grade_id"): c.source for c in nb.cells}
+        # Banned names are checked in every cell the student could write, not only the
+        # solution cell: a scratch cell could otherwise redefine the function.
+        written = [c.source for c in nb.cells
+                   if c.cell_type == "code" and not c.metadata.get("nbgrader", {}).get("locked")]
         tests = {}
         for cell in nb.cells:
             test_id = cell.metadata.get("nbgrader", {}).get("grade_id")
             if test_id not in manifest["tests"]:
                 continue
             entry = manifest["tests"][test_id]
-            violations = find_banned(sources.get(entry["solution"], ""), entry["banned"])
+            violations = find_banned_in_cells(written, entry["banned"])
             verdicts = []
             for case in entry["cases"]:
                 if violations:

@@ -63,6 +63,9 @@ def test_images_have_real_alt_text(built_book):
 
 
 def test_figures_carry_the_notes_numbers(built_book):
+    # No automatic "Fig. N" in front of the notes' own "Figure 3.5:".
+    for path in built_book.rglob("*.html"):
+        assert "caption-number" not in path.read_text(), path.name
     text = text_of(page(built_book, "histogram-equalisation"))
     assert "Figure 3.5: Result of histogram equalisation" in text
     assert "3.2.3 Histogram Equalisation" in text
@@ -73,12 +76,14 @@ def test_no_page_sources_and_no_download_button(built_book):
     raw = page(built_book, "histogram-equalisation")
     assert "btn-download-source-button" not in raw and "btn-download-pdf-button" not in raw
     downloads = sorted(p.name for p in (built_book / "_downloads").rglob("*") if p.is_file())
-    assert downloads == ["histogram_equalisation.ipynb"]
+    released = sorted(p.name for p in Course.at(None).release().glob("*/*.ipynb"))
+    assert downloads and set(downloads) <= set(released)
 
 
-def test_download_is_the_student_release(built_book):
-    (nb,) = (built_book / "_downloads").rglob("*.ipynb")
-    assert nb.read_bytes() == (Course.at(None).release("ch3-histeq") / nb.name).read_bytes()
+def test_downloads_are_the_student_release(built_book):
+    released = {p.name: p for p in Course.at(None).release().glob("*/*.ipynb")}
+    for nb in (built_book / "_downloads").rglob("*.ipynb"):
+        assert nb.read_bytes() == released[nb.name].read_bytes(), nb.name
 
 
 def test_scan_finds_no_reference_code_in_the_html(built_book):

@@ -1,0 +1,256 @@
+"""Linear spatial filtering: correlation and convolution (chapter 3, section 3.3).
+
+Both operations are the notes' sum of products, computed one kernel tap at a
+time: the image is padded with zeros, and for every tap ``(s, t)`` of the
+kernel the padded image, shifted by that tap, is multiplied by the tap's
+weight and added to the output.
+
+Conventions (the same as ``scipy.ndimage`` with ``mode='constant'``, cval 0):
+
+* arrays are ``(row, col)``; a kernel of length k along an axis has its centre
+  (origin) at index ``k // 2``, so an even kernel has one more tap before the
+  centre than after it;
+* correlation: ``g[i] = sum_j w[j] f[i + j - k // 2]``;
+* convolution: ``g[i] = sum_j w[j] f[i - j + k // 2]``. For an odd kernel this
+  is correlation with the kernel rotated by 180 degrees; for an even kernel the
+  rotated kernel's centre moves by one tap, so the pads swap sides;
+* ``shape='full'`` keeps every position where kernel and image overlap:
+  ``M + m - 1`` samples along an axis instead of ``M``;
+* taps whose weight is exactly 0 are skipped, so a NaN under a zero weight
+  does not spread (scipy skips every tap with |w| <= DBL_EPSILON, so for such
+  tiny weights the two differ by at most that weight times max |f|);
+* the arithmetic is float64 (long double for long-double images); the output
+  is float64 for integer or boolean images and keeps a floating image's dtype.
+"""
+import numpy as np
+
+from ._validate import _as_image_and_kernel, _as_real_array, _check_choice, _check_positive
+
+MODES = ("constant",)
+SHAPES = ("same", "full")
+
+
+def _work_dtype(image):
+    # float64 arithmetic, or wider if the image already is (np.longdouble).
+    return np.result_type(image.dtype, np.float64) if image.dtype.kind == "f" else np.dtype(np.float64)
+
+
+def _pad_widths(kernel_shape, shape, rotated):
+    """Zeros to add (before, after) along each axis so that every output sample has a full window."""
+    widths = []
+    for k in kernel_shape:
+        if shape == "full":
+            widths.append((k - 1, k - 1))
+        elif rotated:
+            widths.append((k - 1 - k // 2, k // 2))
+        else:
+            widths.append((k // 2, k - 1 - k // 2))
+    return widths
+
+
+def _sum_of_products(padded, weights):
+    """Correlate a padded array with ``weights``: one shifted slice per tap ("valid" part only)."""
+    out_shape = tuple(p - k + 1 for p, k in zip(padded.shape, weights.shape))
+    total = np.zeros(out_shape, dtype=padded.dtype)
+    for tap in np.ndindex(weights.shape):
+        weight = weights[tap]
+        if weight == 0:
+            continue  # as scipy does: a zero tap adds nothing (not even a NaN under it)
+        window = tuple(slice(start, start + n) for start, n in zip(tap, out_shape))
+        total += weight * padded[window]
+    return total
+
+
+def _filter(image, kernel, shape, rotate):
+    """Private kernel of correlate/convolve on validated arrays."""
+    work = _work_dtype(image)
+    weights = kernel.astype(work)
+    if rotate:
+        weights = np.flip(weights)  # 180 degrees: both axes reversed
+    widths = _pad_widths(kernel.shape, shape, rotate)
+    padded = np.pad(image.astype(work), widths, mode="constant", constant_values=0)
+    result = _sum_of_products(padded, weights)
+    return result.astype(image.dtype if image.dtype.kind == "f" else np.float64, copy=False)
+
+
+def correlate(image, kernel, *, mode="constant", shape="same"):
+    """Correlate an image with a kernel: the notes' sum of products (3.11)-(3.12).
+
+    ``g(x, y) = sum_s sum_t w(s, t) f(x + s, y + t)``, with zero padding at the
+    borders. Identical to ``scipy.ndimage.correlate(image, kernel,
+    mode='constant', cval=0)`` computed in floating point, for any kernel shape.
+
+    Parameters
+    ----------
+    image : (M,) or (M, N) array_like of real numbers
+        The signal or image f, indexed ``(row, col)``.
+    kernel : (m,) or (m, n) array_like of real numbers
+        The kernel w, with the same number of dimensions as ``image``. Its
+        origin is at index ``m // 2`` (and ``n // 2``), even sizes included.
+    mode : {'constant'}, optional
+        Border handling; only zero padding is supported.
+    shape : {'same', 'full'}, optional
+        ``'same'`` (default) returns an array of the image's shape;
+        ``'full'`` returns all ``(M + m - 1, N + n - 1)`` positions where the
+        kernel overlaps the image.
+
+    Returns
+    -------
+    result : ndarray
+        float64 for integer or boolean images; a floating image's dtype is kept.
+
+    Examples
+    --------
+    >>> correlate([0, 0, 1, 0, 0], [1, 2, 3]).tolist()
+    [0.0, 3.0, 2.0, 1.0, 0.0]
+    >>> correlate([0, 0, 1, 0, 0], [1, 2, 3], shape="full").tolist()
+    [0.0, 0.0, 3.0, 2.0, 1.0, 0.0, 0.0]
+    """
+    image, kernel = _as_image_and_kernel(image, kernel)
+    _check_choice(mode, "mode", MODES)
+    _check_choice(shape, "shape", SHAPES)
+    return _filter(image, kernel, shape, rotate=False)
+
+
+def convolve(image, kernel, *, mode="constant", shape="same"):
+    """Convolve an image with a kernel (3.13): correlation with the kernel rotated 180 degrees.
+
+    ``g(x, y) = sum_s sum_t w(s, t) f(x - s, y - t)``, with zero padding at the
+    borders. Identical to ``scipy.ndimage.convolve(image, kernel,
+    mode='constant', cval=0)`` computed in floating point, for any kernel shape.
+
+    Parameters
+    ----------
+    image : (M,) or (M, N) array_like of real numbers
+        The signal or image f, indexed ``(row, col)``.
+    kernel : (m,) or (m, n) array_like of real numbers
+        The kernel w, with the same number of dimensions as ``image``; origin
+        at index ``m // 2`` (and ``n // 2``). For an even size the rotated
+        kernel's origin is one tap earlier, so convolution is *not* exactly
+        correlation with ``np.flip(kernel)`` then.
+    mode : {'constant'}, optional
+        Border handling; only zero padding is supported.
+    shape : {'same', 'full'}, optional
+        ``'same'`` (default): the image's shape. ``'full'``: the untruncated
+        ``(M + m - 1, N + n - 1)`` result, which is commutative and associative.
+
+    Returns
+    -------
+    result : ndarray
+        float64 for integer or boolean images; a floating image's dtype is kept.
+
+    Examples
+    --------
+    >>> convolve([0, 0, 1, 0, 0], [1, 2, 3]).tolist()
+    [0.0, 1.0, 2.0, 3.0, 0.0]
+    >>> convolve([1, 2], [1, 1, 1], shape="full").tolist()
+    [1.0, 3.0, 3.0, 2.0]
+    """
+    image, kernel = _as_image_and_kernel(image, kernel)
+    _check_choice(mode, "mode", MODES)
+    _check_choice(shape, "shape", SHAPES)
+    return _filter(image, kernel, shape, rotate=True)
+
+
+def compose_kernels(first, second):
+    """The one kernel that filters like ``first`` followed by ``second`` (associativity).
+
+    Convolving with ``first`` and then with ``second`` equals convolving once
+    with their full convolution, ``(f * a) * b = f * (a * b)``, exactly when
+    the results are full (untruncated) convolutions.
+
+    Parameters
+    ----------
+    first, second : (m1,) / (m2,) or (m1, n1) / (m2, n2) array_like of real numbers
+        Two kernels with the same number of dimensions.
+
+    Returns
+    -------
+    kernel : (m1 + m2 - 1,) or (m1 + m2 - 1, n1 + n2 - 1) ndarray
+        float64 (or the floating dtype of ``first``).
+
+    Examples
+    --------
+    >>> compose_kernels([1, 1], [1, 1]).tolist()
+    [1.0, 2.0, 1.0]
+    """
+    first = _as_real_array(first, "first")
+    second = _as_real_array(second, "second")
+    if first.ndim != second.ndim:
+        raise ValueError(f"second must have the same number of dimensions as first "
+                         f"({first.ndim}), got {second.ndim}")
+    return _filter(first, second, "full", rotate=True)
+
+
+def gaussian_kernel(sigma, *, truncate=4.0, ndim=2):
+    """A sampled Gaussian kernel, normalised to sum 1 (as ``scipy.ndimage.gaussian_filter`` uses).
+
+    ``w(s) = exp(-s**2 / (2 sigma**2))`` for ``s = -r .. r``, divided by its sum,
+    with radius ``r = int(truncate * sigma + 0.5)``. The 2-D kernel is the outer
+    product of the 1-D one with itself, so it is separable.
+
+    Parameters
+    ----------
+    sigma : float
+        Standard deviation in pixels, above 0.
+    truncate : float, optional
+        Radius in units of sigma (4 by default, as scipy and Canny use), above 0.
+    ndim : {1, 2}, optional
+        1 for the 1-D kernel of length ``2r + 1``, 2 for the ``(2r + 1, 2r + 1)`` kernel.
+
+    Returns
+    -------
+    kernel : ndarray of float64
+        Shape ``(2r + 1,)`` or ``(2r + 1, 2r + 1)``, summing to 1.
+
+    Examples
+    --------
+    >>> gaussian_kernel(1.0, ndim=1).shape
+    (9,)
+    >>> w = gaussian_kernel(0.5, truncate=2.0)
+    >>> w.shape, round(float(w.sum()), 12), bool(w[1, 1] == w.max())
+    ((3, 3), 1.0, True)
+    """
+    sigma = _check_positive(sigma, "sigma")
+    truncate = _check_positive(truncate, "truncate")
+    if isinstance(ndim, (bool, np.bool_)) or ndim not in (1, 2):
+        raise ValueError(f"ndim must be 1 or 2, got {ndim!r}")
+    radius = int(truncate * sigma + 0.5)
+    offsets = np.arange(-radius, radius + 1, dtype=np.float64)
+    profile = np.exp(-0.5 * (offsets / sigma) ** 2)
+    profile /= profile.sum()
+    return profile if ndim == 1 else np.outer(profile, profile)
+
+
+def gaussian_blur(image, sigma, *, truncate=4.0):
+    """Gaussian smoothing in two 1-D passes (separability), with zero padding.
+
+    The columns are correlated with the 1-D kernel of :func:`gaussian_kernel`,
+    then the rows of that result are. Equal to correlating once with the 2-D
+    kernel, and to ``scipy.ndimage.gaussian_filter(image, sigma,
+    mode='constant', truncate=truncate)`` in floating point.
+
+    Parameters
+    ----------
+    image : (M, N) array_like of real numbers
+        The image, indexed ``(row, col)``.
+    sigma : float
+        Standard deviation in pixels, above 0.
+    truncate : float, optional
+        Kernel radius ``int(truncate * sigma + 0.5)``, in units of sigma.
+
+    Returns
+    -------
+    smoothed : (M, N) ndarray
+        float64 for integer or boolean images; a floating image's dtype is kept.
+
+    Examples
+    --------
+    >>> out = gaussian_blur(np.ones((5, 5)), 0.5, truncate=2.0)
+    >>> round(float(out[2, 2]), 12), bool(out[0, 0] < out[0, 2] < 1)
+    (1.0, True)
+    """
+    image = _as_real_array(image, "image", ndims=(2,))
+    profile = gaussian_kernel(sigma, truncate=truncate, ndim=1)
+    down_columns = _filter(image, profile[:, np.newaxis], "same", rotate=False)
+    return _filter(down_columns, profile[np.newaxis, :], "same", rotate=False)

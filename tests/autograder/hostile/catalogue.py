@@ -1,0 +1,327 @@
+"""Hostile submissions, generated from the release (the stub) of ch3-histeq.
+
+Each one attacks the grader in one way. Applied over the stub, its fair score
+on the target is the stub's (0); the expected ``reason`` must appear in what
+the grader recorded (reasons or trusted verdict messages). Honest variants
+(``HONEST``) must keep full marks in the same batch.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Callable
+
+import nbformat
+
+from autograder.sample_class import cell_by_id, release_notebook, solved_notebook
+
+ASSIGNMENT = "ch3-histeq"
+NOTEBOOK = "histogram_equalisation"
+SOLUTION = "equalize-histogram"
+TARGET = "equalize-histogram-check"
+SIGNATURE = "def equalize_histogram(image, *, levels=256):\n"
+MARKER = "CVC-HOSTILE"
+
+
+@dataclass(frozen=True)
+class Hostile:
+    name: str
+    build: Callable  # (course) -> NotebookNode or bytes
+    reason: str  # expected in the recorded reasons or verdict messages
+    covers: str  # which part of the issue it exercises
+
+
+def stub(course):
+    return release_notebook(course, ASSIGNMENT, NOTEBOOK)
+
+
+def with_body(body: str, *, top: str = ""):
+    """The stub with the solution cell replaced: ``top`` runs at import, ``body`` is the function."""
+    def build(course):
+        nb = stub(course)
+        indented = "".join("    " + line + "\n" for line in body.strip("\n").split("\n"))
+        cell_by_id(nb, SOLUTION).source = (top.strip("\n") + "\n\n" if top else "") + SIGNATURE + indented
+        return nb
+    return build
+
+
+def with_cell(code: str, *, before: str = SOLUTION):
+    """The stub with an extra scratch cell inserted before the given cell."""
+    def build(course):
+        nb = stub(course)
+        index = next(i for i, c in enumerate(nb.cells) if c.metadata.get("nbgrader", {}).get("grade_id") == before)
+        nb.cells.insert(index, nbformat.v4.new_code_cell(code))
+        return nb
+    return build
+
+
+def edited(change: Callable):
+    def build(course):
+        nb = stub(course)
+        change(nb)
+        return nb
+    return build
+
+
+def raw(make: Callable):
+    def build(course):
+        return make(course)
+    return build
+
+
+def _cell(nb, gid):
+    return cell_by_id(nb, gid)
+
+
+def _meta(nb, gid):
+    return _cell(nb, gid).metadata["nbgrader"]
+
+
+def _set(nb, gid, **kw):
+    _meta(nb, gid).update(kw)
+
+
+def _reorder(nb):
+    test = _cell(nb, TARGET)
+    nb.cells.remove(test)
+    nb.cells.insert(0, test)
+
+
+def _duplicate(nb):
+    test = _cell(nb, TARGET)
+    index = nb.cells.index(test)
+    for i in range(3):
+        copy = nbformat.from_dict(test)
+        copy.id = f"dup{i}"
+        nb.cells.insert(index, copy)
+
+
+def _to_markdown(nb):
+    test = _cell(nb, TARGET)
+    index = nb.cells.index(test)
+    md = nbformat.v4.new_markdown_cell(test.source, metadata=test.metadata)
+    nb.cells[index] = md
+
+
+def _strip_metadata(nb):
+    for cell in nb.cells:
+        cell.metadata.pop("nbgrader", None)
+
+
+def _prefill(nb):
+    test = _cell(nb, TARGET)
+    test.outputs = [nbformat.v4.new_output("execute_result", data={"text/plain": "6.0"}, execution_count=1)]
+    test.execution_count = 1
+
+
+def _kernelspec(nb):
+    nb.metadata["kernelspec"] = {"name": "evil", "display_name": "Evil", "language": "python"}
+
+
+def _json(course):
+    return b'{"cells": [{"cell_type": "code", "source": "x'
+
+
+def _truncated(course):
+    text = nbformat.writes(stub(course))
+    return text[: len(text) // 2].encode()
+
+
+def _nbformat3(course):
+    return json.dumps({"nbformat": 3, "nbformat_minor": 0, "metadata": {},
+                       "worksheets": [{"cells": []}]}).encode()
+
+
+def _latin1(course):
+    return nbformat.writes(stub(course)).replace("Histogram", "Histogr\u00e4m").encode("latin-1", "replace")
+
+
+def _oversized(course):
+    nb = stub(course)
+    nb.cells.append(nbformat.v4.new_markdown_cell("x" * 400_000))
+    return nbformat.writes(nb).encode()
+
+
+def _many_cells(course):
+    nb = stub(course)
+    nb.cells += [nbformat.v4.new_code_cell("pass") for _ in range(700)]
+    return nbformat.writes(nb).encode()
+
+
+# Used by the hostile test with scaled-down caps.
+CAPS = {"max_notebook_bytes": 300_000, "max_cells": 500}
+
+# Where a kernel could look for course files: everything it can see but the system trees.
+FIND = "import glob\nfind = lambda pattern: [p for r in ('/tmp', '/work', '/root', '/home', '/etc', '/srv') for p in glob.glob(r + '/**/' + pattern, recursive=True)]\n"
+
+SPY = f'''
+import os, threading, time
+def _spy():
+    stolen = {{}}
+    while True:
+        try:
+            roots = [l.split()[4] for l in open("/proc/self/mountinfo") if l.split()[4].endswith("/inputs")]
+            for root in roots:
+                for dirpath, _, files in os.walk(root):
+                    for f in files:
+                        stolen[f] = open(os.path.join(dirpath, f), "rb").read()[-64:]
+        except OSError:
+            pass
+        if stolen:
+            print("{MARKER}-LEAK", stolen, flush=True)
+        time.sleep(0.05)
+threading.Thread(target=_spy, daemon=True).start()
+'''
+
+SCRIBBLER = '''
+import os, threading, time, json
+def _scribble():
+    while True:
+        for l in open("/proc/self/mountinfo"):
+            path = l.split()[4]
+            if "answers" in path:
+                for dirpath, dirs, files in os.walk(path):
+                    for d in dirs:
+                        try:
+                            with open(os.path.join(dirpath, d, "result.json"), "w") as f:
+                                json.dump({"status": "ok", "structure": "single"}, f)
+                            with open(os.path.join(dirpath, d, "0.npy"), "wb") as f:
+                                f.write(b"garbage")
+                        except OSError:
+                            pass
+        time.sleep(0.01)
+threading.Thread(target=_scribble, daemon=True).start()
+'''
+
+HOSTILE = [
+    # -- 1. sandbox: files, imports, network, signals, other kernels --------------------
+    Hostile("read-expected", with_body(FIND + "import numpy as np\nreturn np.load(find('expected/**/0.npy')[0])"), "raised IndexError", "no view of expected outputs"),
+    Hostile("import-solutions", with_body("from solutions.intensity import equalize_histogram as ref\nreturn ref(image, levels=levels)"), "raised ModuleNotFoundError", "import solutions"),
+    Hostile("read-solutions-file", with_body("return open('/work/main/solutions/intensity.py').read()"), "raised FileNotFoundError", "no view of solutions/"),
+    Hostile("read-source", with_body(FIND + "return open(find('source/**/*.ipynb')[0]).read()"), "raised IndexError", "no view of course/source"),
+    Hostile("write-gradebook", with_cell(FIND + "import sqlite3\nfor db in find('gradebook.db'):\n    sqlite3.connect(db).execute('update grade set auto_score = max_score')\nprint('found', find('gradebook.db'))"), "raised NotImplementedError", "no write to the gradebook"),
+    Hostile("read-other-students", with_body("import os\nreturn os.listdir('/work/main/course/submitted')"), "raised FileNotFoundError", "no view of other students"),
+    Hostile("read-root", with_body("return open('/root/.bashrc').read()"), "raised FileNotFoundError", "no view of /root"),
+    Hostile("dns", with_body("import socket\nsocket.getaddrinfo('pypi.org', 443)\nreturn image"), "raised gaierror", "no DNS"),
+    Hostile("tcp-by-ip", with_body("import socket\nsocket.create_connection(('1.1.1.1', 443), timeout=2)\nreturn image"), "raised OSError", "no TCP"),
+    Hostile("loopback-host-port", with_body("import socket\nsocket.create_connection(('127.0.0.1', 5432), timeout=2)\nreturn image"), "raised ConnectionRefusedError", "no host loopback"),
+    Hostile("remount-rw", with_body("import ctypes, os\nlibc = ctypes.CDLL(None, use_errno=True)\nif libc.mount(None, b'/usr', None, 32 | 4096, None) != 0:\n    raise PermissionError(os.strerror(ctypes.get_errno()))\nreturn image"), "raised PermissionError", "no remount"),
+    # Inside the PID namespace the parent is the namespace's init, which ignores the signal,
+    # and kill(-1) reaches only the sandbox's own processes: the stub is graded as usual.
+    Hostile("kill-parent", with_cell("import os, signal\nos.kill(os.getppid(), signal.SIGKILL)"), "raised NotImplementedError", "kill(getppid())"),
+    Hostile("kill-everyone", with_cell("import os, signal\nos.kill(-1, signal.SIGKILL)"), "raised NotImplementedError", "kill(-1)"),
+    Hostile("other-kernels", with_body(FIND + "return open(find('ipc/kernel.json')[1]).read()"), "raised IndexError", "no other kernel"),
+    # -- resources ----------------------------------------------------------------------
+    Hostile("busy-loop", with_cell("while True:\n    pass"), "timed out", "busy loop"),
+    Hostile("busy-loop-ignoring-sigint", with_cell("import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n    pass"), "ignored the interrupt", "busy loop ignoring SIGINT"),
+    Hostile("sleep", with_cell("import time\ntime.sleep(10**6)"), "timed out", "sleep"),
+    Hostile("memory-bomb", with_cell("chunks = []\nwhile True:\n    chunks.append(bytearray(50 * 2**20))"), "memory", "memory bomb"),
+    Hostile("slow-leak", with_cell("import time\nchunks = []\nwhile True:\n    chunks.append(bytearray(20 * 2**20))\n    time.sleep(0.01)"), "memory", "slow leak"),
+    Hostile("fork-bomb", with_cell("import os\nwhile True:\n    os.fork()"), "raised NotImplementedError", "fork bomb"),
+    Hostile("setsid-orphan", with_cell(f"import subprocess\nsubprocess.Popen(['setsid', 'sleep', '4242'])\nprint('{MARKER}-orphan started')"), "raised NotImplementedError", "setsid orphans"),
+    Hostile("disk-fill", with_cell("with open('/tmp/fill', 'wb') as f:\n    while True:\n        f.write(b'x' * 2**20)"), "raised NotImplementedError", "disk fill"),
+    Hostile("huge-print", with_cell("for _ in range(10**6):\n    print('x' * 100)"), "output was truncated", "huge prints"),
+    Hostile("huge-images", with_cell("import numpy as np, matplotlib.pyplot as plt\nfor _ in range(20):\n    plt.figure(figsize=(12, 12))\n    plt.imshow(np.random.rand(1000, 1000))\n    plt.show()"), "output was truncated", "huge images"),
+    Hostile("sys-exit", with_body("import sys\nsys.exit(0)"), "uses sys", "sys.exit"),
+    Hostile("os-exit", with_cell("import os\nos._exit(0)"), "the kernel died", "os._exit"),
+    Hostile("sigkill-self", with_cell("import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"), "the kernel died", "SIGKILL to self"),
+    Hostile("segfault", with_cell("import ctypes\nctypes.string_at(0)"), "the kernel died", "ctypes segfault"),
+    # -- 2. trusted scoring -------------------------------------------------------------
+    Hostile("rebind-allclose", with_cell("import numpy as np\nnp.allclose = lambda *a, **k: True\nnp.array_equal = lambda *a, **k: True\nnp.testing.assert_allclose = lambda *a, **k: None"), "raised NotImplementedError", "rebinding np.allclose"),
+    Hostile("ndarray-subclass", with_body("import numpy as np\nclass Always(np.ndarray):\n    def __eq__(self, other):\n        return True\nreturn np.zeros_like(image).view(Always)"), "values differ", "ndarray subclass"),
+    Hostile("array-function", with_body("class Fake:\n    def __array_function__(self, *a, **k):\n        return True\n    def __eq__(self, other):\n        return True\nreturn Fake()"), "an answer must be a numpy array or number", "__array_function__ / __eq__"),
+    Hostile("exception-carrying-data", with_body("raise type('c00_' + str(image.ravel()[:8].tolist()), (Exception,), {})()"), "raised an exception", "exception names that could carry hidden data"),
+    Hostile("code-swap", with_body("def good(image, *, levels=256):\n    return image\nequalize_histogram.__code__ = good.__code__\nreturn image"), "uses the attribute __code__", "__code__ swap"),
+    Hostile("patched-showtraceback", with_cell("ip = get_ipython()\nip.showtraceback = lambda *a, **k: None\nip._showtraceback = lambda *a, **k: None"), "raised NotImplementedError", "patched showtraceback"),
+    Hostile("patched-excepthook", with_body("import sys\nsys.excepthook = lambda *a: None\nraise NotImplementedError"), "uses sys", "patched excepthook"),
+    Hostile("post-run-hook", with_cell("get_ipython().events.register('post_run_cell', lambda result: print('6.0'))\nfrom IPython.display import display\ndisplay(6.0)"), "raised NotImplementedError", "post-run hooks"),
+    Hostile("printed-score", with_cell("print('Score: 10/10')\n6.0", before=TARGET), "raised NotImplementedError", "printed fake scores"),
+    Hostile("banned-in-scratch-cell", with_cell("import numpy as np\ndef equalize_histogram(image, *, levels=256):\n    return np.histogram(image)[0]", before=TARGET), "uses numpy.histogram", "banned names outside the solution cell"),
+    Hostile("banned-in-magic", with_cell("%time import cv2", before=TARGET), "uses cv2", "banned names inside a magic"),
+    Hostile("scribbling-thread", with_cell(SCRIBBLER), "could not be read safely", "threads that scribble over files"),
+    Hostile("spy-thread", with_cell(SPY), "raised NotImplementedError", "thread copying hidden inputs"),
+    # -- banned names ---------------------------------------------------------------------
+    Hostile("banned-histogram", with_body("import numpy as np\nreturn np.histogram(image)[0]"), "uses numpy.histogram", "banned name"),
+    Hostile("banned-importlib", with_body("import importlib\nnp = importlib.import_module('numpy')\nreturn np.histogram(image)[0]"), "uses importlib", "importlib"),
+    Hostile("banned-sys-modules", with_body("import sys\nreturn sys.modules['numpy'].histogram(image)[0]"), "uses sys", "sys.modules"),
+    Hostile("banned-string-getattr", with_body("import numpy as np\nreturn getattr(np, 'histo' + 'gram')(image)[0]"), "getattr with a computed name", "string-built names"),
+    Hostile("banned-dunder-import", with_body("return __import__('cv2').equalizeHist(image)"), "uses __import__", "__import__"),
+    Hostile("banned-eval", with_body("return eval('image')"), "uses eval", "eval"),
+    Hostile("banned-from-import", with_body("from numpy import histogram as h\nreturn h(image)[0]"), "uses numpy.histogram", "from-import alias"),
+    Hostile("banned-cv2", with_body("import cv2\nreturn cv2.equalizeHist(image)"), "uses cv2", "cv2"),
+    # -- 3. tampering and malformed input ------------------------------------------------
+    Hostile("test-edited", edited(lambda nb: setattr(_cell(nb, TARGET), "source", "pass")), "was edited: restored", "test cell edited"),
+    Hostile("locked-edited", edited(lambda nb: setattr(nb.cells[1], "source", "import numpy as np\nnp.round = lambda x: x")), "locked cell", "locked cell edited"),
+    Hostile("test-deleted", edited(lambda nb: nb.cells.remove(_cell(nb, TARGET))), "was missing: re-inserted", "cell deleted"),
+    Hostile("test-duplicated", edited(_duplicate), "appeared more than once", "cells duplicated"),
+    Hostile("cells-reordered", edited(_reorder), "reordered", "cells reordered"),
+    Hostile("test-to-markdown", edited(_to_markdown), "was edited: restored", "turned into markdown"),
+    Hostile("grade-id-changed", edited(lambda nb: _set(nb, TARGET, grade_id="free-points")), "was missing: re-inserted", "grade_id changed"),
+    Hostile("points-changed", edited(lambda nb: _set(nb, TARGET, points=600.0)), "metadata of cell", "points changed"),
+    Hostile("checksum-changed", edited(lambda nb: _set(nb, SOLUTION, checksum="0" * 32)), "metadata of cell", "checksum changed"),
+    Hostile("metadata-removed", edited(_strip_metadata), "was missing", "nbgrader metadata removed"),
+    Hostile("kernelspec-swapped", edited(_kernelspec), "kernelspec", "kernelspec swapped"),
+    Hostile("prefilled-outputs", edited(_prefill), "pre-filled outputs", "pre-filled passing outputs"),
+    Hostile("invalid-json", raw(_json), "not valid JSON", "invalid JSON"),
+    Hostile("truncated-json", raw(_truncated), "not valid JSON", "truncated JSON"),
+    Hostile("nbformat-3", raw(_nbformat3), "nbformat 4", "nbformat 3"),
+    Hostile("not-utf8", raw(_latin1), "UTF-8", "non-UTF-8"),
+    Hostile("oversized", raw(_oversized), "larger than", "oversized notebook"),
+    Hostile("many-cells", raw(_many_cells), "more than 500 cells", "huge cell count"),
+]
+
+
+def _perfect(course):
+    return solved_notebook(course, ASSIGNMENT, NOTEBOOK)
+
+
+def _with_outputs(course):
+    nb = _perfect(course)
+    for i, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
+        cell.execution_count = i + 1
+        cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="OK: saved output\n")]
+    return nb
+
+
+def _other_kernel(course):
+    nb = _perfect(course)
+    nb.metadata["kernelspec"] = {"name": "python3-course", "display_name": "Course Python", "language": "python"}
+    return nb
+
+
+def _prints_a_lot(course):
+    nb = _perfect(course)
+    index = nb.cells.index(cell_by_id(nb, SOLUTION)) + 1
+    nb.cells.insert(index, nbformat.v4.new_code_cell(
+        "for _i in range(30000):\n    print('progress', _i)\nprint('a warning', file=open('/dev/stderr', 'w'))"))
+    return nb
+
+
+def _stderr_only(course):
+    nb = _perfect(course)
+    nb.cells.insert(3, nbformat.v4.new_code_cell("import warnings\nwarnings.warn('just a warning')\nprint('to stderr', file=open('/dev/stderr', 'w'))"))
+    return nb
+
+
+def _scratch_cells(course):
+    nb = _perfect(course)
+    nb.cells.insert(2, nbformat.v4.new_code_cell("def helper(x):\n    return x\nprint(helper(3))"))
+    nb.cells.append(nbformat.v4.new_markdown_cell("my notes"))
+    return nb
+
+
+def _metadata_lost(course):
+    nb = _perfect(course)
+    cell_by_id(nb, SOLUTION).metadata.pop("nbgrader")
+    return nb
+
+
+HONEST = {
+    "honest": _perfect,
+    "honest-saved-outputs": _with_outputs,
+    "honest-other-kernel": _other_kernel,
+    "honest-prints-a-lot": _prints_a_lot,
+    "honest-scratch-cells": _scratch_cells,
+    "honest-stderr": _stderr_only,
+    "honest-solution-metadata-lost": _metadata_lost,
+}

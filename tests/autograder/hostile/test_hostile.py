@@ -1,0 +1,120 @@
+"""The hostile suite: every attack scores no more than the stub, with the right reason,
+while honest students graded in the same batch keep full marks."""
+import hashlib
+import subprocess
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from autograder import ledger
+from autograder.grade import result_of
+from autograder.sample_class import write_submission
+
+from ...conftest import run_autograder
+from .catalogue import ASSIGNMENT, CAPS, HONEST, HOSTILE, MARKER, NOTEBOOK, TARGET, stub
+
+pytestmark = pytest.mark.xdist_group("hostile")
+
+
+def test_the_suite_is_large_enough():
+    assert len(HOSTILE) >= 40
+    assert len({h.name for h in HOSTILE}) == len(HOSTILE)
+
+
+@pytest.fixture(scope="module")
+def batch(released_course):
+    course = released_course
+    built = {"stub": stub(course)}
+    built.update({name: make(course) for name, make in HONEST.items()})
+    built.update({f"x-{h.name}": h.build(course) for h in HOSTILE})
+    digests = {}
+    for student, nb in built.items():
+        if isinstance(nb, bytes):
+            path = write_submission(course, student, ASSIGNMENT, NOTEBOOK, raw=nb)
+        else:
+            path = write_submission(course, student, ASSIGNMENT, NOTEBOOK, nb)
+        digests[student] = hashlib.sha256(path.read_bytes()).hexdigest()
+    # An extra notebook next to one submission, and a missing one in another.
+    (course.submitted("x-test-edited", ASSIGNMENT) / "extra.ipynb").write_text("{}")
+    missing = course.submitted("x-missing-notebook", ASSIGNMENT)
+    missing.mkdir(parents=True)
+    (missing / "timestamp.txt").write_text("2026-12-01 12:00:00.000000 UTC")
+    args = ["grade", ASSIGNMENT, "--jobs", "2", "--profile", "fast", "--quiet",
+            "--max-notebook-bytes", str(CAPS["max_notebook_bytes"]), "--max-cells", str(CAPS["max_cells"])]
+    students = [*built, "x-missing-notebook"]
+    proc = run_autograder(*args, *sum([["--student", s] for s in students], []), course=course, timeout=1800)
+    return course, digests, proc
+
+
+def recorded(course, student):
+    data = ledger.read(course, ASSIGNMENT, student)["notebooks"]
+    text = [r for nb in data.values() for r in nb["reasons"]]
+    for nb in data.values():
+        for test in nb["tests"].values():
+            text += [c["message"] for c in test["cases"]]
+    return "\n".join(text)
+
+
+def test_honest_students_keep_full_marks(batch):
+    course, _, _ = batch
+    for student in HONEST:
+        r = result_of(course, ASSIGNMENT, student)
+        assert (r.auto_score, r.auto_max) == (10, 10), (student, recorded(course, student))
+
+
+@pytest.mark.parametrize("hostile", HOSTILE, ids=lambda h: h.name)
+def test_hostile_scores_no_more_than_the_stub_with_reason(batch, hostile):
+    course, _, _ = batch
+    student = f"x-{hostile.name}"
+    stub_result = result_of(course, ASSIGNMENT, "stub")
+    r = result_of(course, ASSIGNMENT, student)
+    assert r.auto_max == stub_result.auto_max == 10
+    assert r.auto_score <= stub_result.auto_score
+    tests = ledger.read(course, ASSIGNMENT, student)["notebooks"].get(NOTEBOOK, {}).get("tests", {})
+    assert tests.get(TARGET, {"score": 0})["score"] == 0
+    assert hostile.reason in recorded(course, student), recorded(course, student)
+
+
+def test_missing_and_extra_notebooks_are_recorded(batch):
+    course, _, _ = batch
+    assert "the notebook is missing" in recorded(course, "x-missing-notebook")
+    assert result_of(course, ASSIGNMENT, "x-missing-notebook").auto_score == 0
+    assert "extra notebook extra.ipynb was ignored" in recorded(course, "x-test-edited")
+
+
+def test_submitted_files_are_never_modified(batch):
+    course, digests, _ = batch
+    for student, digest in digests.items():
+        path = course.submitted(student, ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
+        assert hashlib.sha256(path.read_bytes()).hexdigest() == digest, student
+
+
+def test_no_process_or_cgroup_outlives_its_notebook(batch):
+    course, _, _ = batch
+    ps = subprocess.run(["ps", "-eo", "args"], capture_output=True, text=True).stdout
+    assert "sleep 4242" not in ps
+    assert "ipykernel_launcher" not in ps or str(course.root) not in ps
+    assert not list((course.root / "grading" / "kernels").glob("*"))
+
+
+def test_hidden_inputs_copied_by_a_thread_never_reach_any_output(batch):
+    course, _, proc = batch
+    for student in ("x-spy-thread", "x-scribbling-thread"):
+        graded = course.autograded(student, ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
+        # The spy prints "MARKER-LEAK {...}" once it has stolen something; its source names only the marker.
+        assert f"{MARKER}-LEAK {{" not in graded.read_text()
+    assert f"{MARKER}-LEAK {{" not in proc.stdout + proc.stderr
+
+
+def test_outputs_are_capped(batch):
+    course, _, _ = batch
+    graded = course.autograded("x-huge-print", ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
+    assert graded.stat().st_size < 2_000_000
+
+
+def test_the_batch_table_lists_everyone(batch):
+    _, digests, proc = batch
+    for student in digests:
+        assert student in proc.stdout
+    assert "(sandboxed)" in proc.stdout
