@@ -16,3 +16,4 @@ parts:
   - caption: Appendices
     chapters:
       - file: book/conventions
+      - file: book/instructors

@@ -6,9 +6,9 @@ import os
 import sys
 from pathlib import Path
 
-from . import build, export, feedback, grade, release, sample_class
+from . import build, export, feedback, grade, release, report, sample_class
 
-COMMANDS = [build, release, grade, feedback, export, sample_class]
+COMMANDS = [build, release, grade, feedback, export, report, sample_class]
 
 
 def main(argv=None) -> int:

@@ -12,6 +12,7 @@ from nbgrader import preprocessors as nbp
 from traitlets.config import Config
 
 from .kernel import StudentExecute
+from .late import PerDayPenalty
 from .paths import Course
 from .preprocessors import RebuildFromRelease, ReplayExecuted, StubClearSolutions
 from .scoring import TrustedScoring
@@ -80,6 +81,8 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.CourseDirectory.course_id = COURSE_ID
     c.CourseDirectory.db_url = course.db_url
     c.GenerateAssignment.preprocessors = RELEASE_STAGES
+    # Late work: the due date is in the gradebook; see autograder/late.py.
+    c.AssignLatePenalties.plugin_class = PerDayPenalty
     c.Autograde.sanitize_preprocessors = SANITIZE_STAGES
     c.Autograde.autograde_preprocessors = AUTOGRADE_STAGES
     if settings.db_url:

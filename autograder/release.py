@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import argparse
 
+from nbgrader.api import Gradebook
 from nbgrader.apps import NbGraderAPI
 
 from .build import assignments
-from .nbconfig import make_config
+from .late import due_date
+from .nbconfig import COURSE_ID, GradingSettings, make_config
 from .paths import Course
 
 
@@ -14,8 +16,10 @@ class ReleaseError(RuntimeError):
     pass
 
 
-def release(course: Course, assignment: str) -> None:
-    api = NbGraderAPI(config=make_config(course))
+def release(course: Course, assignment: str, db_url: str | None = None) -> None:
+    with Gradebook(db_url or course.db_url, COURSE_ID) as gb:
+        gb.update_or_create_assignment(assignment, duedate=due_date(assignment))
+    api = NbGraderAPI(config=make_config(course, GradingSettings(db_url=db_url)))
     result = api.generate_assignment(assignment, force=True, create=True)
     if not result["success"]:
         raise ReleaseError(f"generate_assignment {assignment} failed:\n{result['log']}\n{result.get('error', '')}")
@@ -24,7 +28,7 @@ def release(course: Course, assignment: str) -> None:
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
     for assignment in args.assignments or assignments():
-        release(course, assignment)
+        release(course, assignment, args.db)
         print(f"released {assignment} -> {course.release(assignment)}")
 
 
@@ -32,5 +36,6 @@ def add_parser(sub) -> None:
     p = sub.add_parser("release", help="generate the student release (nbgrader generate_assignment)",
                        description=__doc__)
     p.add_argument("assignments", nargs="*", help="assignments to release (default: all)")
+    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p

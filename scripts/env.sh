@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-DEBIAN_PACKAGES=(bubblewrap)
+DEBIAN_PACKAGES=(bubblewrap postgresql)
 PYTHON=${PYTHON:-python3}
 
 missing=()

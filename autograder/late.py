@@ -1,0 +1,41 @@
+"""The late-submission penalty, as an nbgrader plugin (``AssignLatePenalties.plugin_class``).
+
+A notebook handed in after the assignment's due date loses ``percent_per_day``
+of its score for every started day late, down to zero. The due date lives in
+``exercises/<assignment>/assignment.json`` and is stored in the gradebook by
+``release``; the submission time is nbgrader's ``timestamp.txt``.
+"""
+from __future__ import annotations
+
+import json
+import math
+from datetime import datetime, timezone
+
+from nbgrader.plugins.latesubmission import LateSubmissionPlugin
+from traitlets import Float
+
+from .paths import EXERCISES
+
+
+class PerDayPenalty(LateSubmissionPlugin):
+    percent_per_day = Float(10.0, help="Share of the score lost per started day late.").tag(config=True)
+
+    def late_submission_penalty(self, student_id, score, total_seconds_late):
+        if total_seconds_late <= 0:
+            return 0.0
+        days = math.ceil(total_seconds_late / 86400)
+        return round(min(score, score * self.percent_per_day * days / 100), 2)
+
+
+def due_date(assignment: str) -> datetime | None:
+    """The due date of ``assignment`` (naive UTC, as nbgrader stores it), or None."""
+    path = EXERCISES / assignment / "assignment.json"
+    if not path.exists():
+        return None
+    text = json.loads(path.read_text()).get("duedate")
+    if not text:
+        return None
+    moment = datetime.fromisoformat(text)
+    if moment.tzinfo is not None:
+        moment = moment.astimezone(timezone.utc).replace(tzinfo=None)
+    return moment
