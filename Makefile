@@ -47,3 +47,8 @@ clean:
 .PHONY: bench
 bench: env
 	$(PY) -m benchmarks.harness
+
+# Grading speed: stock nbgrader vs ours (--jobs 1 / 2, with and without the sandbox).
+.PHONY: bench-grade
+bench-grade: env
+	$(PY) -m benchmarks.bench_grade

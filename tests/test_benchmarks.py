@@ -9,3 +9,13 @@ def test_every_benchmark_row_runs_in_smoke_size():
     for m in results:
         assert m.ours_s > 0 and m.theirs_s > 0
         assert f"| {m.row.name} |" in text
+
+
+def test_grading_benchmark_runs_in_smoke_size():
+    from benchmarks.bench_grade import measure, table
+
+    times = measure(count=4)
+    assert set(times) == {"stock", "ours-j1", "ours-j1-nosandbox", "ours-j2"}
+    assert all(t > 0 for t in times.values())
+    text = table(times, 4)
+    assert "sandbox overhead" in text and "speed-up" in text
