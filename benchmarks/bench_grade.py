@@ -63,6 +63,9 @@ def timed(cmd: list[str], cwd: Path) -> float:
 
 
 def measure(count: int) -> dict[str, float]:
+    # nbgrader's Gradebook runs `alembic` from our venv's bin/.
+    if str(BIN) not in os.environ.get("PATH", "").split(os.pathsep):
+        os.environ["PATH"] = f"{BIN}{os.pathsep}{os.environ.get('PATH', '/usr/bin:/bin')}"
     with tempfile.TemporaryDirectory() as tmp:
         base = make_course(Path(tmp) / "base", count)
         copies = {}
@@ -100,8 +103,6 @@ def main(argv=None) -> int:
     parser.add_argument("--count", type=int, default=40)
     args = parser.parse_args(argv)
     count = 4 if args.smoke else args.count
-    # nbgrader's Gradebook runs `alembic` from our venv's bin/.
-    os.environ["PATH"] = f"{BIN}{os.pathsep}{os.environ.get('PATH', '/usr/bin:/bin')}"
     times = measure(count)
     text = table(times, count)
     print(text)
