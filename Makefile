@@ -26,7 +26,7 @@ sample-class: release
 	$(PY) -m autograder sample-class $(ASSIGNMENT) --course $(COURSE)
 
 grade: sample-class
-	$(PY) -m autograder grade $(ASSIGNMENT) --course $(COURSE)
+	$(PY) -m autograder grade $(ASSIGNMENT) --jobs 2 --course $(COURSE)
 
 feedback: env
 	$(PY) -m autograder feedback $(ASSIGNMENT) --course $(COURSE)

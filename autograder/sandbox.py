@@ -41,7 +41,12 @@ class Limits:
 
 
 def bwrap_path() -> str:
-    path = shutil.which("bwrap") or ("/usr/bin/bwrap" if Path("/usr/bin/bwrap").exists() else None)
+    # CVC_BWRAP names another bwrap binary (the tests use it to simulate a missing one).
+    wanted = os.environ.get("CVC_BWRAP")
+    if wanted is not None:
+        path = wanted if Path(wanted).is_file() else None
+    else:
+        path = shutil.which("bwrap") or ("/usr/bin/bwrap" if Path("/usr/bin/bwrap").exists() else None)
     if not path:
         raise SandboxUnavailable(
             "bubblewrap is not installed, so student code cannot be sandboxed.\n"
