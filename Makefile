@@ -51,4 +51,4 @@ bench: env
 # Grading speed: stock nbgrader vs ours (--jobs 1 / 2, with and without the sandbox).
 .PHONY: bench-grade
 bench-grade: env
-	$(PY) -m benchmarks.bench_grade
+	$(PY) -m benchmarks.grading

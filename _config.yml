@@ -51,6 +51,9 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # MathJax is served from the book (no CDN): see book/_ext/offline_mathjax.py.
+  local_extensions:
+    offline_mathjax: book/_ext
   config:
     # Literal numbering as in the lecture notes: "Figure 3.5", "(3.5)".
     numfig: false

@@ -10,22 +10,23 @@ from nbgrader.plugins.export import CsvExportPlugin
 from .paths import Course
 
 
-def export_csv(course: Course, destination: Path) -> Path:
+def export_csv(course: Course, destination: Path, db_url: str | None = None) -> Path:
     plugin = CsvExportPlugin()
     plugin.to = str(destination)
-    with Gradebook(course.db_url) as gb:
+    with Gradebook(db_url or course.db_url) as gb:
         plugin.export(gb)
     return destination
 
 
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
-    path = export_csv(course, Path(args.to) if args.to else course.root / "grades.csv")
+    path = export_csv(course, Path(args.to) if args.to else course.root / "grades.csv", args.db)
     print(f"wrote {path}")
 
 
 def add_parser(sub):
     p = sub.add_parser("export", help="write nbgrader's grade CSV", description=__doc__)
     p.add_argument("--to", help="CSV file to write (default: COURSE/grades.csv)")
+    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p

@@ -81,6 +81,9 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.CourseDirectory.course_id = COURSE_ID
     c.CourseDirectory.db_url = course.db_url
     c.GenerateAssignment.preprocessors = RELEASE_STAGES
+    # formgrader renders submissions with nbconvert: never let a student's HTML or
+    # <script> run in the instructor's session.
+    c.HTMLExporter.sanitize_html = True
     # Late work: the due date is in the gradebook; see autograder/late.py.
     c.AssignLatePenalties.plugin_class = PerDayPenalty
     c.Autograde.sanitize_preprocessors = SANITIZE_STAGES

@@ -12,7 +12,7 @@ def test_every_benchmark_row_runs_in_smoke_size():
 
 
 def test_grading_benchmark_runs_in_smoke_size():
-    from benchmarks.bench_grade import measure, table
+    from benchmarks.grading import measure, table
 
     times = measure(count=4)
     assert set(times) == {"stock", "ours-j1", "ours-j1-nosandbox", "ours-j2"}

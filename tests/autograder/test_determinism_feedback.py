@@ -9,6 +9,7 @@ import pytest
 from autograder import ledger
 from autograder.grade import result_of
 from autograder.paths import Course
+from autograder.sample_class import make as make_sample_class
 from autograder.scan import hidden_answer_secrets, squash, squash_text
 
 from ..conftest import run_autograder
@@ -20,12 +21,13 @@ HANGS = {"infinite-loop"}  # built to hang: graded elsewhere with a short timeou
 
 @pytest.fixture(scope="module")
 def two_courses(released_course, tmp_path_factory):
-    run_autograder("sample-class", ASSIGNMENT, course=released_course)
+    # Only the sample class: other tests may leave their own submissions in this course.
+    sample = [n for n in make_sample_class(released_course, ASSIGNMENT) if n not in HANGS]
     serial = Course.at(tmp_path_factory.mktemp("serial") / "course")
     parallel = Course.at(tmp_path_factory.mktemp("parallel") / "course")
     for course in (serial, parallel):
         shutil.copytree(released_course.root, course.root)
-    names = sorted(p.name for p in serial.submitted().iterdir() if p.name not in HANGS)
+    names = sorted(sample)
     students = sum([["--student", s] for s in names], [])
     run_autograder("grade", ASSIGNMENT, "--jobs", "1", "--quiet", *students, course=serial)
     run_autograder("grade", ASSIGNMENT, "--jobs", "2", "--quiet", *students, course=parallel)
@@ -128,6 +130,7 @@ def test_report_has_plots_and_counts(two_courses):
         assert (folder / png).stat().st_size > 1000
         assert f"src='{png}'" in page
     assert f"({len(list(serial.submitted().iterdir()))} submissions)" in page
+    assert len(list(serial.submitted().iterdir())) >= len(names)
     assert re.search(r"<li>tampering: [2-9]</li>", page)
     assert re.search(r"<li>unreadable file: [1-9]</li>", page)
     assert "values differ" in page

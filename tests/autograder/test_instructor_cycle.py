@@ -40,7 +40,9 @@ ASSIGNMENT = "ch3-histeq"
 NOTEBOOK = "histogram_equalisation"
 WRITTEN = "flatness-answer"
 STUDENTS = ["alice", "carol", "dave", "late", "ontime"]
-LMS_REGEXP = r".*_(?P<student_id>\w+)_attempt_(?P<timestamp>[0-9\-]+)_(?P<file_id>\w+)"
+# Compact timestamps: nbgrader's parse_utc reads an all-hyphen "2026-12-20-09-30-15"
+# as 2026-12-21 00:00 (the "-30-15" taken for a UTC offset), across the due date.
+LMS_REGEXP = r".*_(?P<student_id>\w+)_attempt_(?P<timestamp>[0-9]{8}T[0-9]{6})_(?P<file_id>\w+)"
 
 
 def nbgrader(*args, cwd: Path, env: dict) -> str:
@@ -87,14 +89,14 @@ def cycle(tmp_path_factory):
     # 2. LMS downloads: one zip and one loose file, named by the LMS; a stray file is skipped.
     lms = tmp / "lms"
     lms.mkdir()
-    carol = lms / f"{ASSIGNMENT}_carol_attempt_2026-12-19-10-00-00_{NOTEBOOK}.ipynb"
+    carol = lms / f"{ASSIGNMENT}_carol_attempt_20261219T100000_{NOTEBOOK}.ipynb"
     nbformat.write(solved_notebook(course, ASSIGNMENT, NOTEBOOK), carol)
     archive = course.root / "downloaded" / ASSIGNMENT / "archive"
     archive.mkdir(parents=True)
     with zipfile.ZipFile(archive / "lms-download.zip", "w") as zf:
         zf.write(carol, carol.name)
         zf.writestr("index.html", "<p>the LMS's own listing</p>")
-    dave = archive / f"{ASSIGNMENT}_dave_attempt_2026-12-20-09-30-00_{NOTEBOOK}.ipynb"
+    dave = archive / f"{ASSIGNMENT}_dave_attempt_20261220T093015_{NOTEBOOK}.ipynb"
     nbformat.write(release_notebook(course, ASSIGNMENT, NOTEBOOK), dave)
     nbgrader("zip_collect", ASSIGNMENT, root, f"--FileNameCollectorPlugin.named_regexp={LMS_REGEXP}",
              cwd=course.root, env=env)
@@ -137,7 +139,7 @@ def test_zip_collect_files_lms_downloads_under_submitted(cycle):
     course = cycle["course"]
     assert sorted(p.name for p in course.submitted().iterdir()) == sorted(STUDENTS)
     for student, source, when in [("carol", cycle["carol"], "2026-12-19 10:00:00"),
-                                  ("dave", cycle["dave"], "2026-12-20 09:30:00")]:
+                                  ("dave", cycle["dave"], "2026-12-20 09:30:15")]:
         folder = course.submitted(student, ASSIGNMENT)
         assert sorted(p.name for p in folder.iterdir()) == [f"{NOTEBOOK}.ipynb", "timestamp.txt"]
         assert (folder / f"{NOTEBOOK}.ipynb").read_bytes() == source.read_bytes()

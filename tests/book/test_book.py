@@ -102,3 +102,12 @@ def test_own_words_positive_control():
     assert shared_runs(copied, seed)
     hyphenated = "The raw data from a camera's sensor is often not in an ideal state for either human viewing or ma-\nchine analysis."
     assert shared_runs(hyphenated, seed)
+
+
+def test_pages_load_nothing_from_a_cdn(built_book):
+    # Readers offline (and this machine) reach no CDN: MathJax is served from _static.
+    assert (built_book / "_static" / "mathjax" / "es5" / "tex-chtml.js").is_file()
+    for path in built_book.rglob("*.html"):
+        raw = path.read_text()
+        assert not re.search(r"""(src|href)=["']https?://""", raw.replace('href="https://github.com', "")), path.name
+        assert "cdn.jsdelivr" not in raw and "unpkg.com" not in raw, path.name
