@@ -131,6 +131,7 @@ def test_report_has_plots_and_counts(two_courses):
         assert f"src='{png}'" in page
     assert f"({len(list(serial.submitted().iterdir()))} submissions)" in page
     assert len(list(serial.submitted().iterdir())) >= len(names)
-    assert re.search(r"<li>tampering: [2-9]</li>", page)
-    assert re.search(r"<li>unreadable file: [1-9]</li>", page)
+    # Other tests may add submissions to this course: at least the sample class's incidents.
+    assert int(re.search(r"<li>tampering: (\d+)</li>", page).group(1)) >= 2
+    assert int(re.search(r"<li>unreadable file: (\d+)</li>", page).group(1)) >= 1
     assert "values differ" in page

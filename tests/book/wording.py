@@ -9,7 +9,8 @@ RUN = 8
 def words(text: str) -> list[str]:
     # Rejoin hyphenated line breaks first ("con-\ntrast" -> "contrast").
     text = re.sub(r"(\w)-\s*\n\s*(\w)", r"\1\2", text)
-    return re.findall(r"[a-z]+", text.lower())
+    # Single letters are left out: they are the variables of formulas, not prose.
+    return re.findall(r"[a-z]{2,}", text.lower())
 
 
 def shingles(text: str, n: int = RUN) -> set[tuple[str, ...]]:

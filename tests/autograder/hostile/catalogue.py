@@ -325,3 +325,36 @@ HONEST = {
     "honest-stderr": _stderr_only,
     "honest-solution-metadata-lost": _metadata_lost,
 }
+
+
+# Banned-name bypasses aimed at the convolution exercises (ch3-filtering/correlation).
+FILTER_ASSIGNMENT = "ch3-filtering"
+FILTER_NOTEBOOK = "correlation"
+FILTER_SOLUTION = "correlate"
+FILTER_TARGET = "correlate-check"
+FILTER_SIGNATURE = 'def correlate(image, kernel, *, mode="constant", shape="same"):\n'
+
+
+def filter_body(body: str):
+    def build(course):
+        nb = release_notebook(course, FILTER_ASSIGNMENT, FILTER_NOTEBOOK)
+        indented = "".join("    " + line + "\n" for line in body.strip("\n").split("\n"))
+        cell_by_id(nb, FILTER_SOLUTION).source = FILTER_SIGNATURE + indented
+        return nb
+    return build
+
+
+FILTER_HOSTILE = [
+    Hostile("convolve2d", filter_body("import numpy as np\nfrom scipy.signal import convolve2d\nreturn convolve2d(np.asarray(image, float), np.flip(kernel), mode='same')"),
+            "uses scipy.signal", "scipy.signal.convolve2d"),
+    Hostile("filter2d", filter_body("import cv2, numpy as np\nreturn cv2.filter2D(np.asarray(image, float), -1, np.asarray(kernel, float), borderType=cv2.BORDER_CONSTANT)"),
+            "uses cv2", "cv2.filter2D"),
+    Hostile("ndimage-via-alias", filter_body("import scipy.ndimage as nd\nreturn nd.correlate(image, kernel, mode='constant')"),
+            "uses scipy.ndimage", "a module alias"),
+    Hostile("ndimage-via-getattr", filter_body("import scipy\nreturn getattr(scipy, 'nd' + 'image').correlate(image, kernel)"),
+            "getattr with a computed name", "string-built names"),
+]
+
+
+def filter_honest(course):
+    return solved_notebook(course, FILTER_ASSIGNMENT, FILTER_NOTEBOOK)

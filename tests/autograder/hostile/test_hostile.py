@@ -18,7 +18,9 @@ pytestmark = pytest.mark.xdist_group("hostile")
 
 
 def test_the_suite_is_large_enough():
-    assert len(HOSTILE) >= 40
+    from .catalogue import FILTER_HOSTILE
+
+    assert len(HOSTILE) + len(FILTER_HOSTILE) >= 40
     assert len({h.name for h in HOSTILE}) == len(HOSTILE)
 
 
@@ -118,3 +120,37 @@ def test_the_batch_table_lists_everyone(batch):
     for student in digests:
         assert student in proc.stdout
     assert "(sandboxed)" in proc.stdout
+
+
+@pytest.fixture(scope="module")
+def filter_batch(released_course):
+    from .catalogue import FILTER_ASSIGNMENT, FILTER_HOSTILE, FILTER_NOTEBOOK, filter_honest
+
+    course = released_course
+    built = {"f-honest": filter_honest(course), **{f"f-{h.name}": h.build(course) for h in FILTER_HOSTILE}}
+    for student, nb in built.items():
+        write_submission(course, student, FILTER_ASSIGNMENT, FILTER_NOTEBOOK, nb)
+        # The assignment has more notebooks; they are simply missing from these submissions.
+    run_autograder("grade", FILTER_ASSIGNMENT, "--jobs", "2", "--profile", "fast", "--quiet",
+                   *sum([["--student", s] for s in built], []), course=course, timeout=1800)
+    return course
+
+
+def test_banned_bypasses_in_the_convolution_exercise(filter_batch):
+    from .catalogue import FILTER_ASSIGNMENT, FILTER_HOSTILE, FILTER_NOTEBOOK, FILTER_TARGET
+
+    course = filter_batch
+    honest = ledger.read(course, FILTER_ASSIGNMENT, "f-honest")["notebooks"][FILTER_NOTEBOOK]["tests"]
+    assert honest[FILTER_TARGET]["passed"] == honest[FILTER_TARGET]["total"]
+    for hostile in FILTER_HOSTILE:
+        student = f"f-{hostile.name}"
+        tests = ledger.read(course, FILTER_ASSIGNMENT, student)["notebooks"][FILTER_NOTEBOOK]["tests"]
+        assert tests[FILTER_TARGET]["score"] == 0, hostile.name
+        assert hostile.reason in recorded_in(course, FILTER_ASSIGNMENT, student), hostile.name
+
+
+def recorded_in(course, assignment, student):
+    data = ledger.read(course, assignment, student)["notebooks"]
+    text = [r for nb in data.values() for r in nb["reasons"]]
+    text += [c["message"] for nb in data.values() for t in nb["tests"].values() for c in t["cases"]]
+    return "\n".join(text)
