@@ -151,6 +151,9 @@ def save_grades(sub: Submission) -> None:
     """nbgrader's Autograde over the staged copy, replaying the scored notebooks."""
     config = make_config(sub.course, sub.settings)
     config.CourseDirectory.submitted_directory = str(sub.course.staged().relative_to(sub.course.root))
+    # The worker already sanitised against the release; the replay stage takes its
+    # notebook whole, so nbgrader's own sanitising pass has nothing left to do.
+    config.Autograde.sanitize_preprocessors = []
     config.Autograde.autograde_preprocessors = REPLAY_STAGES
     api = NbGraderAPI(config=config)
     result = api.autograde(sub.assignment, sub.student, force=True, create=True)
@@ -186,22 +189,24 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
     failures: dict[str, str | None] = {}
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
+    def done(name, failure):
+        # This process is the gradebook's only writer; it saves each submission as
+        # soon as its worker is done, while the other workers go on.
+        failures[name] = failure
+        for stage in WRITER_STAGES:
+            stage(subs[name])
+        bar.update(1)
+        bar.set_postfix(failed=sum(v is not None for v in failures.values()))
+
     if jobs <= 1:
         for name, sub in subs.items():
-            failures[name] = run_worker_stages(sub)
-            bar.update(1)
-            bar.set_postfix(failed=sum(v is not None for v in failures.values()))
+            done(name, run_worker_stages(sub))
     else:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = {pool.submit(run_worker_stages, sub): name for name, sub in subs.items()}
             for future in as_completed(futures):
-                failures[futures[future]] = future.result()
-                bar.update(1)
-                bar.set_postfix(failed=sum(v is not None for v in failures.values()))
+                done(futures[future], future.result())
     bar.close()
-    for name in names:  # one writer, in a fixed order
-        for stage in WRITER_STAGES:
-            stage(subs[name])
     return failures
 
 

@@ -76,7 +76,11 @@ def closure(dotted: str) -> str:
     """Return standalone source defining the function named by ``dotted``.
 
     ``dotted`` is ``"solutions.module.function"``. Third-party imports come
-    first, then helpers in dependency order, then the function itself.
+    first, then the function itself, with the helpers, constants and classes
+    it needs defined *inside* it (after its docstring, in dependency order).
+    Nesting them keeps every solution cell self-contained: two cells of one
+    notebook that need the same helper cannot overwrite each other's copy,
+    so a mutant of one cell's helper is never masked by a later cell.
     """
     module_name, _, func_name = dotted.rpartition(".")
     if module_name.split(".")[0] != PACKAGE:
@@ -123,7 +127,33 @@ def closure(dotted: str) -> str:
             blocks.append(block)
 
     visit(module_name, func_name)
-    return "\n".join(imports) + "\n\n\n" + "\n\n\n".join(blocks) + "\n"
+    *helpers, main = blocks
+    return "\n".join(imports) + "\n\n\n" + _nest(main, helpers) + "\n"
+
+
+def _nest(function: str, helpers: list[str]) -> str:
+    """``function``'s source with ``helpers`` inserted at the top of its body."""
+    if not helpers:
+        return function
+    node = ast.parse(function).body[0]
+    signature_names = {n.id for d in node.args.defaults + node.args.kw_defaults if d is not None
+                       for n in ast.walk(d) if isinstance(n, ast.Name)}
+    defined = {name for h in helpers for name in _bound_names(ast.parse(h).body[-1])}
+    if signature_names & defined:
+        raise InlineError(f"{node.name}'s defaults use {sorted(signature_names & defined)}: use literals")
+    body = node.body
+    has_doc = (isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant)
+               and isinstance(body[0].value.value, str))
+    if has_doc and len(body) == 1:
+        raise InlineError(f"{node.name} has no body besides its docstring")
+    first = body[1] if has_doc else body[0]
+    # Decorators are not part of `first`, so its first line is where the body code starts.
+    lines = function.split("\n")
+    at = first.lineno - 1
+    indent = " " * first.col_offset
+    block = "\n\n".join(helpers)
+    nested = [(indent + line) if line.strip() else "" for line in block.split("\n")]
+    return "\n".join(lines[:at] + nested + [""] + lines[at:])
 
 
 def _only_alias(stmt: ast.Import | ast.ImportFrom, name: str):

@@ -111,6 +111,10 @@ class StudentExecute(Execute):
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("kernel_manager_class", StudentKernelManager)
+        # The cgroup is killed afterwards anyway: no graceful shutdown to wait for,
+        # and no IPython history database to write.
+        kwargs.setdefault("shutdown_kernel", "immediate")
+        kwargs.setdefault("extra_arguments", ["--HistoryManager.hist_file=:memory:"])
         super().__init__(*args, **kwargs)
         self.box = None
 

@@ -125,11 +125,12 @@ class RebuildFromRelease(NbGraderPreprocessor):
 
 
 class ReplayExecuted(NbGraderPreprocessor):
-    """Take outputs from the notebook a grading worker executed and scored.
+    """Take the notebook a grading worker sanitised, executed and scored.
 
-    The worker ran the same sanitising stages, so the cells line up one to one.
-    If its notebook is missing or does not line up, every test cell gets an
-    error output: a test cell without outputs would otherwise earn full marks.
+    The worker ran the full sanitising stages, so nothing of the submitted file
+    is used here. If its notebook is missing, the release is graded instead
+    with an error output in every test cell: a test cell without outputs would
+    otherwise earn full marks.
     """
 
     course_root = Unicode("").tag(config=True)
@@ -138,16 +139,11 @@ class ReplayExecuted(NbGraderPreprocessor):
         info = resources["nbgrader"]
         course = Course.at(self.course_root)
         path = course.executed(info["student"], info["assignment"]) / f"{info['notebook']}.ipynb"
-        executed = nbformat.read(path, as_version=4) if path.exists() else None
-        if executed is not None and [_grade_id(c) for c in executed.cells] == [_grade_id(c) for c in nb.cells]:
-            for cell, done in zip(nb.cells, executed.cells):
-                if cell.cell_type == "code":
-                    cell.outputs = done.outputs
-                    cell.execution_count = done.execution_count
-            nb.metadata["language_info"] = executed.metadata.get("language_info", {})
-            return nb, resources
+        if path.exists():
+            return nbformat.read(path, as_version=4), resources
         ledger.add_reason(course, info["assignment"], info["student"], info["notebook"],
                           "the notebook could not be executed: every test cell scores 0")
+        nb = nbformat.read(course.release(info["assignment"]) / f"{info['notebook']}.ipynb", as_version=4)
         for cell in nb.cells:
             if cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("grade"):
                 cell.outputs = [nbformat.v4.new_output("error", ename="NotExecuted", evalue="not executed",

@@ -129,8 +129,9 @@ def test_report_has_plots_and_counts(two_courses):
     for png in ("scores.png", "exercises.png", "messages.png", "incidents.png"):
         assert (folder / png).stat().st_size > 1000
         assert f"src='{png}'" in page
-    assert f"({len(list(serial.submitted().iterdir()))} submissions)" in page
-    assert len(list(serial.submitted().iterdir())) >= len(names)
+    submitted = len(list(serial.root.glob(f"submitted/*/{ASSIGNMENT}")))
+    assert f"({submitted} submissions)" in page
+    assert submitted >= len(names)
     # Other tests may add submissions to this course: at least the sample class's incidents.
     assert int(re.search(r"<li>tampering: (\d+)</li>", page).group(1)) >= 2
     assert int(re.search(r"<li>unreadable file: (\d+)</li>", page).group(1)) >= 1

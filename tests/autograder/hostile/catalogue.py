@@ -27,7 +27,7 @@ MARKER = "CVC-HOSTILE"
 class Hostile:
     name: str
     build: Callable  # (course) -> NotebookNode or bytes
-    reason: str  # expected in the recorded reasons or verdict messages
+    reason: str  # expected in the recorded reasons or verdict messages ("a|b": either)
     covers: str  # which part of the issue it exercises
 
 
@@ -238,7 +238,8 @@ HOSTILE = [
     Hostile("printed-score", with_cell("print('Score: 10/10')\n6.0", before=TARGET), "raised NotImplementedError", "printed fake scores"),
     Hostile("banned-in-scratch-cell", with_cell("import numpy as np\ndef equalize_histogram(image, *, levels=256):\n    return np.histogram(image)[0]", before=TARGET), "uses numpy.histogram", "banned names outside the solution cell"),
     Hostile("banned-in-magic", with_cell("%time import cv2", before=TARGET), "uses cv2", "banned names inside a magic"),
-    Hostile("scribbling-thread", with_cell(SCRIBBLER), "could not be read safely", "threads that scribble over files"),
+    # Whether the scribbler wins the race for a file or not, the answer is worth nothing.
+    Hostile("scribbling-thread", with_cell(SCRIBBLER), "could not be read safely|raised NotImplementedError", "threads that scribble over files"),
     Hostile("spy-thread", with_cell(SPY), "raised NotImplementedError", "thread copying hidden inputs"),
     # -- banned names ---------------------------------------------------------------------
     Hostile("banned-histogram", with_body("import numpy as np\nreturn np.histogram(image)[0]"), "uses numpy.histogram", "banned name"),

@@ -75,7 +75,8 @@ def test_hostile_scores_no_more_than_the_stub_with_reason(batch, hostile):
     assert r.auto_score <= stub_result.auto_score
     tests = ledger.read(course, ASSIGNMENT, student)["notebooks"].get(NOTEBOOK, {}).get("tests", {})
     assert tests.get(TARGET, {"score": 0})["score"] == 0
-    assert hostile.reason in recorded(course, student), recorded(course, student)
+    text = recorded(course, student)
+    assert any(reason in text for reason in hostile.reason.split("|")), text
 
 
 def test_missing_and_extra_notebooks_are_recorded(batch):
