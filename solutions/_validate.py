@@ -15,7 +15,8 @@ def _as_gray_levels(image, name="image"):
         raise TypeError(f"{name} must have an integer dtype, got {array.dtype}")
     if array.size == 0:
         raise ValueError(f"{name} must not be empty")
-    if array.min() < 0:
+    # An unsigned dtype cannot hold a negative level: skip the scan then.
+    if array.dtype.kind == "i" and array.min() < 0:
         raise ValueError(f"{name} must not contain negative gray levels")
     return array
 

@@ -70,6 +70,9 @@ def _equalization_columns(image, levels):
 
 
 def _check_within(image, levels):
+    # The scan is skipped when the dtype cannot hold a level >= levels (uint8, L = 256).
+    if np.iinfo(image.dtype).max < levels:
+        return
     if int(image.max()) >= levels:
         raise ValueError(
             f"image has gray level {int(image.max())}, which is not below levels={levels}"
@@ -500,7 +503,8 @@ _LOW_CONTRAST_BELOW = 1 / (4 * np.sqrt(3))
 def _level_counts(image, levels):
     """Private kernel: pixels per level 0 .. L-1, counted one pixel at a time."""
     counts = np.zeros(levels, dtype=np.int64)
-    np.add.at(counts, image.ravel().astype(np.intp), 1)
+    # Any integer dtype indexes directly: no widened copy of the image is needed.
+    np.add.at(counts, image.ravel(), 1)
     return counts
 
 
