@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import warnings
 import sys
 from pathlib import Path
 
@@ -12,6 +13,11 @@ COMMANDS = [build, release, grade, feedback, export, report, sample_class]
 
 
 def main(argv=None) -> int:
+    # nbgrader 0.9's Gradebook trips SQLAlchemy 2.1's autoflush warning on every
+    # submission; it is harmless and would bury the grade table.
+    from sqlalchemy.exc import SAWarning
+
+    warnings.filterwarnings("ignore", category=SAWarning)
     # nbgrader's Gradebook runs the `alembic` executable: keep our venv's bin/ on PATH
     # even when the venv is not activated.
     bindir = str(Path(sys.executable).parent)

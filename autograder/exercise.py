@@ -87,6 +87,23 @@ def _answers_source(names, values) -> str:
     return "\n".join(lines)
 
 
+def _insert_rules(nb, name: str, solutions: dict) -> None:
+    """Tell students, from the metadata itself, which names the grader refuses and where."""
+    per_exercise = [f"- `{gid}`: " + ", ".join(f"`{b}`" for b in target["banned"])
+                    for gid, target in solutions.items() if target.get("banned")]
+    always = ", ".join(f"`{b}`" for b in banned.ALWAYS_BANNED)
+    attributes = ", ".join(f"`{a}`" for a in banned.BANNED_ATTRIBUTES)
+    text = ("**What the grader checks.** Every code cell you write is checked, not only the "
+            f"solution cells. Never allowed: {always}, the attributes {attributes}, and `getattr` "
+            "with a computed name.")
+    if per_exercise:
+        text += " Not allowed in this notebook, because they would do an exercise for you:\n\n" + "\n".join(per_exercise)
+    cell = nbformat.v4.new_markdown_cell(text)
+    cell.metadata["nbgrader"] = {"grade": False, "solution": False, "locked": True,
+                                 "grade_id": f"{name}-rules", "schema_version": 3}
+    nb.cells.insert(1 if nb.cells and nb.cells[0].cell_type == "markdown" else 0, cell)
+
+
 def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
     """Parse ``md_path`` and return the nbgrader source notebook and its tests."""
     name = md_path.stem
@@ -184,6 +201,7 @@ def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
             del cell.metadata["cvc"]
         if cell.metadata.get("tags") in (["solution"], ["tests"], ["written"]):
             del cell.metadata["tags"]
+    _insert_rules(nb, name, solutions)
     nb.metadata.pop("jupytext", None)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
     return BuiltNotebook(name, nb, tests)

@@ -1,6 +1,7 @@
 """The book: a strict build, the worked example, alt text, scans, our own words."""
 import html
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -19,13 +20,33 @@ BIN = Path(sys.executable).parent
 
 
 @pytest.fixture(scope="module")
-def built_book(tmp_path_factory):
-    # The download links point at the repository's course/release: build it first.
-    run_autograder("build")
-    run_autograder("release")
+def book_root(tmp_path_factory):
+    """A copy of the book's sources with a fresh course beside it.
+
+    The download links point at ``course/release`` next to the book, so the
+    copy gets its own release and the repository's ``course/`` (which may hold
+    an instructor's gradebook) is never touched.
+    """
+    root = tmp_path_factory.mktemp("bookroot")
+    for name in ("_config.yml", "_toc.yml"):
+        shutil.copy(REPO / name, root / name)
+    shutil.copytree(REPO / "book", root / "book")
+    course = Course.at(root / "course")
+    run_autograder("build", course=course)
+    run_autograder("release", course=course)
+    return root
+
+
+@pytest.fixture(scope="module")
+def course_of_book(book_root):
+    return Course.at(book_root / "course")
+
+
+@pytest.fixture(scope="module")
+def built_book(book_root, tmp_path_factory):
     out = tmp_path_factory.mktemp("book")
     env = {"PATH": f"{BIN}:/usr/bin:/bin", "HOME": str(out)}
-    proc = subprocess.run([str(BIN / "jupyter-book"), "build", str(REPO), "-W", "-n", "--keep-going",
+    proc = subprocess.run([str(BIN / "jupyter-book"), "build", str(book_root), "-W", "-n", "--keep-going",
                            "--path-output", str(out)], capture_output=True, text=True, env=env)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
     return out / "_build" / "html"
@@ -71,23 +92,23 @@ def test_figures_carry_the_notes_numbers(built_book):
     assert "3.2.3 Histogram Equalisation" in text
 
 
-def test_no_page_sources_and_no_download_button(built_book):
+def test_no_page_sources_and_no_download_button(built_book, course_of_book):
     assert not (built_book / "_sources").exists()
     raw = page(built_book, "histogram-equalisation")
     assert "btn-download-source-button" not in raw and "btn-download-pdf-button" not in raw
     downloads = sorted(p.name for p in (built_book / "_downloads").rglob("*") if p.is_file())
-    released = sorted(p.name for p in Course.at(None).release().glob("*/*.ipynb"))
+    released = sorted(p.name for p in course_of_book.release().glob("*/*.ipynb"))
     assert downloads and set(downloads) <= set(released)
 
 
-def test_downloads_are_the_student_release(built_book):
-    released = {p.name: p for p in Course.at(None).release().glob("*/*.ipynb")}
+def test_downloads_are_the_student_release(built_book, course_of_book):
+    released = {p.name: p for p in course_of_book.release().glob("*/*.ipynb")}
     for nb in (built_book / "_downloads").rglob("*.ipynb"):
         assert nb.read_bytes() == released[nb.name].read_bytes(), nb.name
 
 
-def test_scan_finds_no_reference_code_in_the_html(built_book):
-    assert scan([built_book], secrets=hidden_answer_secrets(Course.at(None))) == []
+def test_scan_finds_no_reference_code_in_the_html(built_book, course_of_book):
+    assert scan([built_book], secrets=hidden_answer_secrets(course_of_book)) == []
 
 
 def test_book_and_exercise_text_is_in_our_own_words():
