@@ -80,9 +80,11 @@ def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol
 def judge_case(answer_dir: Path, expected_dir: Path) -> str | None:
     """Compare one collected answer with its expected value; None means it passed."""
     meta = json.loads((expected_dir / "meta.json").read_text())
+    # Everything under answer_dir was written by the student's kernel, possibly by a
+    # thread racing the collector: any failure to read it is that answer's failure.
     try:
         record = json.loads((answer_dir / "result.json").read_text())
-    except (OSError, ValueError):
+    except Exception:  # noqa: BLE001 - hostile input, any exception type
         return "no answer was collected (the kernel stopped or timed out first)"
     status = record.get("status") if isinstance(record, dict) else None
     # Every message is chosen here from a fixed vocabulary: the record is written by
@@ -101,8 +103,9 @@ def judge_case(answer_dir: Path, expected_dir: Path) -> str | None:
     count = meta["parts"]
     try:
         got = _load_parts(answer_dir, count)
-    except (OSError, ValueError) as exc:
-        return f"the answer could not be read safely ({type(exc).__name__})"
+    except Exception as exc:  # noqa: BLE001 - truncated, forged or racing files
+        name = type(exc).__name__
+        return f"the answer could not be read safely ({name if name in KNOWN_EXCEPTIONS else 'unreadable'})"
     want = _load_parts(expected_dir, count)
     for i, (g, w) in enumerate(zip(got, want)):
         problem = compare_array(g, w, exact_dtype=meta["exact_dtype"], rtol=meta["rtol"], atol=meta["atol"])
