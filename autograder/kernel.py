@@ -81,6 +81,9 @@ class StudentKernelManager(AsyncKernelManager):
         if self.box is not None:
             kw["cwd"] = str(self.box.work)
             if self.sandboxed:
+                # The kernel runs as the box's unprivileged uid: it must be able to read
+                # the connection file jupyter_client just wrote (as the grader).
+                self.box.grant_kernel_files(Path(self.connection_file))
                 cmd = self.box.command(cmd, KERNEL_ENV)
         return cmd, kw
 

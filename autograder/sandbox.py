@@ -94,6 +94,9 @@ class KernelBox:
                             ignore=shutil.ignore_patterns("*.ipynb"))
         self.work.mkdir(exist_ok=True)
 
+    def grant_kernel_files(self, connection_file: Path) -> None:
+        """Make the files the kernel must read or write its own (placeholder: root kernel)."""
+
     def remove(self) -> None:
         shutil.rmtree(self.root, ignore_errors=True)
 
