@@ -27,11 +27,15 @@ from nbformat.v4 import new_code_cell, new_output
 from nbgrader.preprocessors import Execute
 from traitlets import Any, Bool, Float, Integer, Unicode
 
+from . import answers as answer_files
 from . import ledger
 from .paths import STUDENT_PYTHON, Course
 from .sandbox import KernelBox, Limits
 
 COLLECTOR = Path(__file__).with_name("kernel_collect.py").read_text()
+# Sent before the first student cell; it cannot be undone by what runs after it.
+GUARD_FILE = Path(__file__).with_name("kernel_guard.py")
+PLAN_NAME = "plan.json"
 
 # Only what Python and BLAS need; nothing that points back at the grader.
 KERNEL_ENV = {
@@ -99,6 +103,24 @@ def collection_plan(manifest: dict) -> list[dict]:
     return plan
 
 
+def guard_plan(manifest: dict) -> dict:
+    """What the in-kernel guard traps: each graded function's banned names."""
+    functions: dict[str, list[str]] = {}
+    for entry in manifest["tests"].values():
+        if entry["kind"] == "call" and entry.get("banned"):
+            functions.setdefault(entry["function"], [])
+            functions[entry["function"]] += [b for b in entry["banned"] if b not in functions[entry["function"]]]
+    return {"functions": functions}
+
+
+def message_bytes(msg: dict) -> int:
+    """What one kernel message weighs: its content and its binary buffers (comms carry those)."""
+    size = len(json.dumps(msg.get("content", {}), default=str))
+    for buffer in msg.get("buffers") or ():
+        size += memoryview(buffer).nbytes
+    return size
+
+
 class StudentExecute(Execute):
     """nbgrader's Execute, in the student venv and the sandbox, then the collection step."""
 
@@ -125,32 +147,38 @@ class StudentExecute(Execute):
         self.km = self.kernel_manager_class(config=self.config, box=self.box, sandboxed=self.sandbox)
         return self.km
 
-    def output(self, outs, msg, display_id, cell_index):
-        # Count what the kernel sends before keeping it, so a print loop cannot fill our memory.
-        self._output_bytes += len(json.dumps(msg.get("content", {}), default=str))
-        if self._output_bytes > self.max_output_bytes:
-            if not self._truncated:
-                self._truncated = True
-                outs.append(new_output("stream", name="stdout",
-                                       text="\n[output truncated by the grader: too much output]\n"))
-                ledger.add_reason(*self._where, "output was truncated: the notebook printed too much")
-            return None
-        return super().output(outs, msg, display_id, cell_index)
+    def process_message(self, msg, cell, cell_index):
+        # Every message counts against the cap (streams, displays, display updates,
+        # comms, clear_output), and none at all is kept once collection has begun:
+        # an update_display from a thread could otherwise write hidden inputs into
+        # an earlier cell's output.
+        if msg.get("msg_type") not in ("status", "execute_input"):
+            if self._collecting:
+                return None
+            self._output_bytes += message_bytes(msg)
+            if self._output_bytes > self.max_output_bytes:
+                if not self._truncated:
+                    self._truncated = True
+                    cell.outputs.append(new_output("stream", name="stdout",
+                                                   text="\n[output truncated by the grader: too much output]\n"))
+                    ledger.add_reason(*self._where, "output was truncated: the notebook printed too much")
+                return None
+        return super().process_message(msg, cell, cell_index)
 
     def preprocess(self, nb, resources=None, km=None):
         info = resources["nbgrader"]
         course = Course.at(self.course_root)
         self._where = (course, info["assignment"], info["student"], info["notebook"])
-        self._output_bytes, self._truncated = 0, False
+        self._output_bytes, self._truncated, self._collecting, self._stopped = 0, False, False, False
         hidden = course.hidden(info["assignment"], info["notebook"])
-        answers = course.answers(info["student"], info["assignment"], info["notebook"])
-        shutil.rmtree(answers, ignore_errors=True)
         limits = Limits(memory_bytes=self.memory_bytes, pids=self.max_pids,
                         cpu_seconds=self.cpu_seconds, file_bytes=self.file_bytes)
-        self.box = KernelBox(course.root / "grading" / "kernels" / uuid.uuid4().hex[:12],
-                             answers, Path(self.kernel_manager_class.python.default_value), limits)
+        root = course.root / "grading" / "kernels" / uuid.uuid4().hex[:12]
+        self.box = KernelBox(root, root / "answers", Path(self.kernel_manager_class.python.default_value), limits)
         self.box.create(work_from=Path(resources.get("metadata", {}).get("path") or "."))
         resources.setdefault("metadata", {})["path"] = str(self.box.work)
+        # Scoring reads the answers from here; absent means nothing was collected.
+        resources.pop("cvc_answers", None)
         try:
             if self.sandbox:
                 self.box.create_cgroups()
@@ -159,16 +187,24 @@ class StudentExecute(Execute):
             self._check_assign_resources(resources)
             self._run(nb, resources, hidden)
         finally:
-            if self.box.oom_killed():
-                ledger.add_reason(*self._where, "the kernel hit its memory limit")
-            self.box.kill_all()
+            self._stop_box()
             self.box.remove()
         return self.nb, self.resources
+
+    def _stop_box(self) -> None:
+        """Kill every process of the box (once), noting first whether memory ran out."""
+        if self._stopped:
+            return
+        self._stopped = True
+        if self.box.oom_killed():
+            ledger.add_reason(*self._where, "the kernel hit its memory limit")
+        self.box.kill_all()
 
     def _run(self, nb, resources, hidden):
         with self.setup_kernel():
             reply = self.wait_for_reply(self.kc.kernel_info())
             self.nb.metadata["language_info"] = reply["content"]["language_info"]
+            self._install_guard()
             started = time.monotonic()
             cell_timeout = self.timeout
             for index, cell in enumerate(self.nb.cells):
@@ -215,29 +251,74 @@ class StudentExecute(Execute):
                 return
         raise KernelUnresponsive()
 
+    def _quiet_execute(self, code: str, timeout: float) -> bool:
+        """Run trusted code in the kernel, discarding its output; True if it finished in time."""
+        msg_id = self.kc.execute(code, silent=True, store_history=False, allow_stdin=False)
+        get = run_sync(self.kc.shell_channel.get_msg)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                msg = get(timeout=max(0.05, deadline - time.monotonic()))
+            except queue.Empty:
+                break
+            if msg.get("parent_header", {}).get("msg_id") == msg_id:
+                return msg["content"].get("status") == "ok"
+        return False
+
+    def _install_guard(self) -> None:
+        """The in-kernel guard, before any student cell (see ``kernel_guard.py``)."""
+        if not GUARD_FILE.exists():
+            return
+        source = (f"{GUARD_FILE.read_text()}\n_cvc_install_guard("
+                  f"{str(self.box.inputs / PLAN_NAME)!r}, {str(self.box.answers)!r}, {bool(self.sandbox)!r})\n")
+        if not self._quiet_execute(source, timeout=60):
+            raise RuntimeError("the grader could not install its guard in the kernel")
+
+    def _drain_iopub(self, seconds: float) -> None:
+        """Read and drop whatever the kernel publishes, for up to ``seconds``."""
+        get = run_sync(self.kc.iopub_channel.get_msg)
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            try:
+                get(timeout=max(0.01, deadline - time.monotonic()))
+            except queue.Empty:
+                return
+
     def _collect(self, hidden: Path) -> None:
         manifest_path = hidden / "manifest.json"
         if not manifest_path.exists():
             return
-        plan = collection_plan(json.loads(manifest_path.read_text()))
+        manifest = json.loads(manifest_path.read_text())
+        plan = collection_plan(manifest)
+        # From here on nothing the kernel sends reaches the notebook.
+        self._collecting = True
+        # Whatever the kernel left in the answers folder is gone before the hidden
+        # inputs exist; the guard empties it again once the rest of the box is stopped.
+        answer_files.empty_folder(self.box.answers)
         # Hidden inputs appear only now, in a folder the sandbox has bound read-only
-        # from the start (bwrap cannot add mounts later).
+        # from the start (bwrap cannot add mounts later). The plan is written last:
+        # its presence is what tells the guard that collection has begun.
         if (hidden / "inputs").exists():
             shutil.copytree(hidden / "inputs", self.box.inputs, dirs_exist_ok=True)
-        self.box.answers.mkdir(parents=True, exist_ok=True)
+        (self.box.inputs / PLAN_NAME).write_text(json.dumps(guard_plan(manifest)))
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
                   f"{str(self.box.answers)!r}, {self.case_seconds!r})\n")
-        cell = new_code_cell(source)
         cases = sum(len(item["cases"]) for item in plan)
-        cell_timeout = self.timeout
-        self.timeout = int(cases * self.case_seconds + 30)
-        # nbclient writes the cell back into the notebook by index, so it is
-        # appended for the call and removed after: whatever it printed is discarded.
-        self.nb.cells.append(cell)
-        try:
-            self.execute_cell(cell, len(self.nb.cells) - 1, store_history=False)
-        except DeadKernelError:
+        deadline = time.monotonic() + cases * self.case_seconds + 5 * len(plan) + 30
+        self.kc.execute(source, silent=True, store_history=False, allow_stdin=False)
+        # The kernel itself is stopped by the collector, so no reply is awaited: the
+        # collector's final marker, the kernel's death or the deadline ends the wait.
+        while time.monotonic() < deadline:
+            if answer_files.collection_done(self.box.answers):
+                break
+            if not run_sync(self.km.is_alive)():
+                break
+            self._drain_iopub(0.05)
+        else:
+            ledger.add_reason(*self._where, "the hidden cases ran out of time")
+        if not answer_files.collection_done(self.box.answers) and not run_sync(self.km.is_alive)():
             ledger.add_reason(*self._where, "the kernel died while the hidden cases ran")
-        finally:
-            self.nb.cells.pop()
-            self.timeout = cell_timeout
+        if self.sandbox:
+            # Nothing of the student's may run while the answers are read.
+            self._stop_box()
+        self.resources["cvc_answers"] = answer_files.read_collected(self.box.answers, plan)

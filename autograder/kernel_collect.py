@@ -2,83 +2,135 @@
 
 This file's source is sent to the kernel after every student cell has run
 (it is never imported by the trusted side, and it imports nothing of ours).
-It only produces answers: results go to ``answers_dir`` as ``.npy`` files
-written with ``allow_pickle=False`` plus a small JSON record per case. The
-trusted scorer decides what they are worth; a forged file earns points only
-if it holds the right answer.
+
+The kernel's main thread forks a *collector*; the guard installed before the
+first student cell (``kernel_guard.py``) runs first in every forked child: in
+the collector it stops every other process of the box (the kernel itself with
+all the student's threads) and empties the answers folder, and in every
+collection process it arms the banned-function trap. The collector then
+forks one process per test, which calls the student's function on the hidden
+inputs and writes each case (see :mod:`autograder.answers` for the format).
+A test whose process ends with status 117 (the guard's banned exit) gets a
+``banned`` marker. Nothing here decides a grade: the trusted side reads the
+files with its own caps and compares them with expected values it alone has.
 """
 
 
 def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds):
-    import json
     import os
-    import signal
 
-    import numpy
+    def run_collector():
+        import json
+        import signal
+        import sys
+        import time
 
-    def write(folder, record, parts=()):
-        os.makedirs(folder, exist_ok=True)
-        try:
-            for i, part in enumerate(parts):
-                with open(os.path.join(folder, f"{i}.npy"), "wb") as f:
-                    numpy.lib.format.write_array(f, part, allow_pickle=False)
-        except Exception as exc:  # object arrays and the like are not answers
-            record = {"status": "unsupported", "error": f"{type(exc).__name__}: {exc}"}
-        with open(os.path.join(folder, "result.json"), "w") as f:
-            json.dump(record, f)
+        import numpy
 
-    def encode(value):
-        if isinstance(value, tuple):
-            return "tuple", [numpy.asarray(v) for v in value]
-        return "single", [numpy.asarray(value)]
+        # The kernel's output streams belong to a process that is now stopped:
+        # a print from the student's function must not block on its pipe.
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+        sys.stdout = sys.stderr = open(os.devnull, "w")
+        namespace = globals()
+        flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW
 
-    def load(folder, ref):
-        if "npy" in ref:
-            return numpy.load(os.path.join(folder, ref["npy"]), allow_pickle=False)
-        return ref["value"]
+        def write(folder, record, parts=()):
+            os.makedirs(folder, exist_ok=True)
+            try:
+                for i, part in enumerate(parts):
+                    with os.fdopen(os.open(os.path.join(folder, f"{i}.npy"), flags, 0o600), "wb") as f:
+                        numpy.lib.format.write_array(f, part, allow_pickle=False)
+                record = dict(record, parts=len(parts))
+            except BaseException as exc:  # object arrays and the like are not answers
+                record = {"status": "unsupported", "error": type(exc).__name__}
+            with os.fdopen(os.open(os.path.join(folder, "result.json"), flags, 0o600), "w") as f:
+                json.dump(record, f)
 
-    class CaseTimeout(BaseException):
-        pass
+        def encode(value):
+            if isinstance(value, tuple):
+                return "tuple", [numpy.asarray(v) for v in value]
+            return "single", [numpy.asarray(value)]
 
-    def on_alarm(signum, frame):
-        raise CaseTimeout()
+        def load(folder, ref):
+            if "npy" in ref:
+                return numpy.load(os.path.join(folder, ref["npy"]), allow_pickle=False)
+            return ref["value"]
 
-    namespace = globals()
-    for item in plan:
-        out = os.path.join(answers_dir, item["test"])
-        if item["kind"] == "answers":
+        class CaseTimeout(BaseException):
+            pass
+
+        def on_alarm(signum, frame):
+            raise CaseTimeout()
+
+        def answers_test(item, out):
             for name in item["cases"]:
+                target = os.path.join(out, name)
                 if name not in namespace:
-                    write(os.path.join(out, name), {"status": "missing", "error": f"{name} is not defined"})
+                    write(target, {"status": "missing"})
                     continue
                 try:
                     structure, parts = encode(namespace[name])
-                    write(os.path.join(out, name), {"status": "ok", "structure": structure}, parts)
-                except Exception as exc:
-                    write(os.path.join(out, name), {"status": "unsupported", "error": f"{type(exc).__name__}: {exc}"})
-            continue
-        function = namespace.get(item["function"])
-        folder = os.path.join(inputs_dir, item["test"])
-        for case in item["cases"]:
-            target = os.path.join(out, case)
-            if not callable(function):
-                write(target, {"status": "missing", "error": f"{item['function']} is not defined"})
-                continue
-            with open(os.path.join(folder, f"{case}.json")) as f:
-                spec = json.load(f)
-            args = [load(folder, a) for a in spec["args"]]
-            kwargs = {k: load(folder, v) for k, v in spec["kwargs"].items()}
-            previous = signal.signal(signal.SIGALRM, on_alarm)
-            signal.setitimer(signal.ITIMER_REAL, case_seconds)
-            try:
-                result = function(*args, **kwargs)
-                signal.setitimer(signal.ITIMER_REAL, 0)
-                structure, parts = encode(result)
+                except BaseException as exc:
+                    write(target, {"status": "unsupported", "error": type(exc).__name__})
+                    continue
                 write(target, {"status": "ok", "structure": structure}, parts)
-            except CaseTimeout:
-                write(target, {"status": "timeout", "error": f"took longer than {case_seconds} s"})
-            except Exception as exc:
-                write(target, {"status": "error", "error": f"{type(exc).__name__}: {exc}"})
-            finally:
-                signal.setitimer(signal.ITIMER_REAL, 0)
-                signal.signal(signal.SIGALRM, previous)
+
+        def call_test(item, out):
+            function = namespace.get(item["function"])
+            folder = os.path.join(inputs_dir, item["test"])
+            signal.signal(signal.SIGALRM, on_alarm)
+            for case in item["cases"]:
+                target = os.path.join(out, case)
+                if not callable(function):
+                    write(target, {"status": "missing"})
+                    continue
+                with open(os.path.join(folder, f"{case}.json")) as f:
+                    spec = json.load(f)
+                args = [load(folder, a) for a in spec["args"]]
+                kwargs = {k: load(folder, v) for k, v in spec["kwargs"].items()}
+                signal.setitimer(signal.ITIMER_REAL, case_seconds)
+                try:
+                    result = function(*args, **kwargs)
+                    structure, parts = encode(result)
+                    signal.setitimer(signal.ITIMER_REAL, 0)
+                except CaseTimeout:
+                    write(target, {"status": "timeout"})
+                    continue
+                except BaseException as exc:  # SystemExit from an __array__ too: the student's failure
+                    signal.setitimer(signal.ITIMER_REAL, 0)
+                    write(target, {"status": "error", "error": type(exc).__name__})
+                    continue
+                write(target, {"status": "ok", "structure": structure}, parts)
+
+        for item in plan:
+            out = os.path.join(answers_dir, item["test"])
+            os.makedirs(out, exist_ok=True)
+            pid = os.fork()
+            if pid == 0:
+                try:
+                    (answers_test if item["kind"] == "answers" else call_test)(item, out)
+                finally:
+                    os._exit(0)
+            deadline = time.monotonic() + len(item["cases"]) * case_seconds + 5
+            status = None
+            while time.monotonic() < deadline:
+                done, status = os.waitpid(pid, os.WNOHANG)
+                if done:
+                    break
+                time.sleep(0.01)
+            else:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+            if status is not None and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 117:
+                os.close(os.open(os.path.join(out, "banned"), flags, 0o600))
+        os.close(os.open(os.path.join(answers_dir, "done"), flags, 0o600))
+
+    pid = os.fork()
+    if pid == 0:
+        try:
+            run_collector()
+        finally:
+            os._exit(0)
+    os.waitpid(pid, 0)

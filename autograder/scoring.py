@@ -20,6 +20,7 @@ from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Unicode
 
 from . import ledger
+from .answers import Answer
 from .banned import find_banned_in_cells
 from .paths import Course
 
@@ -38,26 +39,47 @@ KNOWN_EXCEPTIONS = {n for n in dir(builtins) if isinstance(getattr(builtins, n),
     "gaierror", "herror", "timeout", "LinAlgError", "AxisError", "CheckFailed"}
 
 
-def _load_parts(folder: Path, count: int) -> list[np.ndarray]:
-    parts = []
-    for i in range(count):
-        # allow_pickle=False: an object array in a forged file is refused here.
-        parts.append(np.load(folder / f"{i}.npy", allow_pickle=False))
-    return parts
+MAX_MESSAGE = 160
+
+# Verdicts are built only from these words, the expected value's own facts
+# (its dtype, its number of dimensions) and the names in KNOWN_EXCEPTIONS.
+# Nothing the student's answer controls freely (its shape, its count of wrong
+# values, a dtype's field names, a class name) is echoed: the function sees the
+# hidden inputs and could encode them in any of those.
+ABSENT = "no answer was collected (the call crashed, was stopped or ran out of time)"
+UNREADABLE = "the answer could not be read safely"
+UNSUPPORTED = "an answer must be a numpy array or number"
+BANNED = "not counted: the graded call used a function that is banned in this exercise"
+
+
+def _expected_parts(expected_dir: Path, count: int) -> list[np.ndarray]:
+    return [np.load(expected_dir / f"{i}.npy", allow_pickle=False) for i in range(count)]
+
+
+def _share(wrong: int, size: int) -> str:
+    """A coarse share of wrong values: three buckets leak far less than a count."""
+    if wrong * 100 <= size:
+        return "at most 1 % of them"
+    if wrong * 10 <= size:
+        return "at most 10 % of them"
+    return "more than 10 % of them"
 
 
 def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol: float) -> str | None:
     """Return None if ``got`` is an acceptable answer for ``want``, else a short reason."""
-    if type(got) is not np.ndarray:
-        return f"an answer must be a numpy array or number, got {type(got).__name__}"
+    if type(got) is not np.ndarray or got.dtype.names is not None or got.dtype.kind not in "biufc":
+        return UNSUPPORTED
     if exact_dtype and got.dtype != want.dtype:
-        return f"dtype {got.dtype}, expected {want.dtype}"
+        # A plain numeric dtype's name comes from a small fixed set.
+        return f"dtype {got.dtype.name}, expected {want.dtype.name}"
     if not exact_dtype and got.dtype.kind != want.dtype.kind and not (
         got.dtype.kind in "iu" and want.dtype.kind in "iu"
     ):
-        return f"dtype kind {got.dtype} does not match the expected kind"
+        return f"dtype kind does not match the expected {want.dtype.name}"
+    if got.ndim != want.ndim:
+        return f"has the wrong number of dimensions (expected {want.ndim})"
     if got.shape != want.shape:
-        return f"shape {got.shape}, expected {want.shape}"
+        return "has the wrong shape"
     if got.dtype.kind in "fc":
         if np.isnan(got).any():
             return "contains NaN"
@@ -73,44 +95,38 @@ def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol
         bad = got != want
     wrong = int(np.count_nonzero(bad))
     if wrong:
-        return f"{wrong} of {want.size} values differ"
+        return f"values differ ({_share(wrong, want.size)})"
     return None
 
 
-def judge_case(answer_dir: Path, expected_dir: Path) -> str | None:
+def judge_answer(answer: Answer, expected_dir: Path) -> str | None:
     """Compare one collected answer with its expected value; None means it passed."""
     meta = json.loads((expected_dir / "meta.json").read_text())
-    # Everything under answer_dir was written by the student's kernel, possibly by a
-    # thread racing the collector: any failure to read it is that answer's failure.
-    try:
-        record = json.loads((answer_dir / "result.json").read_text())
-    except Exception:  # noqa: BLE001 - hostile input, any exception type
-        return "no answer was collected (the kernel stopped or timed out first)"
-    status = record.get("status") if isinstance(record, dict) else None
-    # Every message is chosen here from a fixed vocabulary: the record is written by
-    # the student's kernel, so none of its text (which could quote a hidden input) is shown.
+    status = answer.status
+    if status == "banned":
+        return BANNED
+    if status == "absent":
+        return ABSENT
+    if status == "unreadable":
+        return UNREADABLE
     if status == "error":
-        name = str(record.get("error", "")).split(":")[0]
-        return f"raised {name}" if name in KNOWN_EXCEPTIONS else "raised an exception"
+        return f"raised {answer.error}" if answer.error in KNOWN_EXCEPTIONS else "raised an exception"
     if status == "timeout":
         return "took too long"
     if status == "missing":
         return "the function or variable is not defined"
     if status != "ok":
-        return "an answer must be a numpy array or number"
-    if record.get("structure") != meta["structure"]:
+        return UNSUPPORTED
+    if answer.structure != meta["structure"]:
         return "returned a tuple" if meta["structure"] == "single" else "should return a tuple"
     count = meta["parts"]
-    try:
-        got = _load_parts(answer_dir, count)
-    except Exception as exc:  # noqa: BLE001 - truncated, forged or racing files
-        name = type(exc).__name__
-        return f"the answer could not be read safely ({name if name in KNOWN_EXCEPTIONS else 'unreadable'})"
-    want = _load_parts(expected_dir, count)
-    for i, (g, w) in enumerate(zip(got, want)):
+    if len(answer.parts) != count:
+        return f"should return {count} items"
+    want = _expected_parts(expected_dir, count)
+    for i, (g, w) in enumerate(zip(answer.parts, want)):
         problem = compare_array(g, w, exact_dtype=meta["exact_dtype"], rtol=meta["rtol"], atol=meta["atol"])
         if problem:
-            return problem if count == 1 else f"item {i}: {problem}"
+            return (problem if count == 1 else f"item {i}: {problem}")[:MAX_MESSAGE]
     return None
 
 
@@ -141,7 +157,8 @@ class TrustedScoring(NbGraderPreprocessor):
         if not manifest_path.exists():
             return nb, resources
         manifest = json.loads(manifest_path.read_text())
-        answers = course.answers(student, assignment, notebook)
+        # Read and checked by StudentExecute before its box was removed (answers.py).
+        collected = resources.get("cvc_answers") or {}
         # Banned names are checked in every cell the student could write, not only the
         # solution cell: a scratch cell could otherwise redefine the function.
         written = [c.source for c in nb.cells
@@ -158,7 +175,8 @@ class TrustedScoring(NbGraderPreprocessor):
                 if violations:
                     problem = "not run: the solution " + "; ".join(violations)
                 else:
-                    problem = judge_case(answers / test_id / case["id"], hidden / "expected" / test_id / case["id"])
+                    answer = collected.get(test_id, {}).get(case["id"], Answer("absent"))
+                    problem = judge_answer(answer, hidden / "expected" / test_id / case["id"])
                 verdicts.append(CaseVerdict(case["id"], case["label"], problem is None, problem or "passed"))
             if violations:
                 ledger.add_reason(course, assignment, student, notebook,
