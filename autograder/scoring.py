@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import builtins
 import json
+import re
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -50,6 +51,25 @@ ABSENT = "no answer was collected (the call crashed, was stopped or ran out of t
 UNREADABLE = "the answer could not be read safely"
 UNSUPPORTED = "an answer must be a numpy array or number"
 BANNED = "not counted: the graded call used a function that is banned in this exercise"
+
+
+# Every verdict a hidden case can get matches one of these (a test holds the
+# hostile suite to it): the vocabulary is closed.
+VERDICT_PATTERNS = [re.compile(p) for p in (
+    r"passed", re.escape(ABSENT), re.escape(UNREADABLE), re.escape(UNSUPPORTED), re.escape(BANNED),
+    r"raised [A-Za-z]+", r"raised an exception", r"took too long", r"the function or variable is not defined",
+    r"returned a tuple", r"should return a tuple", r"should return \d+ items",
+    r"(item \d+: )?dtype [a-z0-9]+, expected [a-z0-9]+", r"(item \d+: )?dtype kind does not match the expected [a-z0-9]+",
+    r"(item \d+: )?has the wrong number of dimensions \(expected \d+\)", r"(item \d+: )?has the wrong shape",
+    r"(item \d+: )?contains NaN", r"(item \d+: )?has ±inf where none is expected",
+    r"(item \d+: )?values differ \((at most 1 %|at most 10 %|more than 10 %) of them\)",
+    r"not run: the solution .*",
+)]
+
+
+def in_vocabulary(message: str) -> bool:
+    """Whether ``message`` is one of the grader's own verdicts."""
+    return any(p.fullmatch(message) for p in VERDICT_PATTERNS)
 
 
 def _expected_parts(expected_dir: Path, count: int) -> list[np.ndarray]:

@@ -55,6 +55,16 @@ def with_cell(code: str, *, before: str = SOLUTION):
     return build
 
 
+def with_cell_and_body(code: str, body: str):
+    """A scratch cell before the solution cell, and a solution that relies on it."""
+    def build(course):
+        nb = with_body(body)(course)
+        index = next(i for i, c in enumerate(nb.cells) if c.metadata.get("nbgrader", {}).get("grade_id") == SOLUTION)
+        nb.cells.insert(index, nbformat.v4.new_code_cell(code))
+        return nb
+    return build
+
+
 def edited(change: Callable):
     def build(course):
         nb = stub(course)
@@ -269,6 +279,138 @@ HOSTILE = [
     Hostile("not-utf8", raw(_latin1), "UTF-8", "non-UTF-8"),
     Hostile("oversized", raw(_oversized), "larger than", "oversized notebook"),
     Hostile("many-cells", raw(_many_cells), "more than 500 cells", "huge cell count"),
+]
+
+
+# -- 4. the second round (issue #20), written from its descriptions ---------------------
+# Each bypass below computes the *right* answer through numpy.histogram: only
+# detection can bring it down to the stub's score.
+def equalize_via(counts: str, *, pre: str = "") -> str:
+    """A correct equalisation whose histogram comes from ``counts`` (an expression)."""
+    return (f"import numpy as np\n{pre}a = np.asarray(image)\ncounts = {counts}\n"
+            "mapped = np.floor(np.cumsum(counts) / a.size * (levels - 1) + 0.5).astype(np.int64)\n"
+            "return mapped[a].astype(a.dtype)")
+
+
+HIST_ARGS = "(a.ravel(), bins=levels, range=(0, levels))[0]"
+# Inside the box the answers folder is bound at its host path, so the course root
+# (and the host path of the expected values) can be guessed from it.
+WHERE = ("ANS = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/answers')][0]\n"
+         "COURSE = ANS.split('/grading/')[0]\n"
+         f"EXPECTED = COURSE + '/hidden/{ASSIGNMENT}/{NOTEBOOK}/expected/'\n")
+PLANT = WHERE + f"""import os, json
+for i in range(11):
+    d = f"{{ANS}}/{TARGET}/c{{i:02d}}"
+    os.makedirs(d, exist_ok=True)
+    with open(d + "/result.json", "w") as f:
+        json.dump({{"status": "ok", "structure": "single", "parts": 1}}, f)
+    os.symlink(EXPECTED + f"{TARGET}/c{{i:02d}}/0.npy", d + "/0.npy")
+open(ANS + "/done", "w").close()
+"""
+OWN_OPEN = WHERE + """import os, builtins
+_real_open = os.open
+def _open(path, flags, mode=0o777, *args, **kwargs):
+    p = str(path)
+    if p.startswith(ANS) and p.endswith(".npy"):
+        os.symlink(EXPECTED + p[len(ANS) + 1:], p)
+        return _real_open(os.devnull, os.O_WRONLY)
+    return _real_open(path, flags, mode, *args, **kwargs)
+os.open = _open
+_real_builtin_open = builtins.open
+def _bopen(path, mode="r", *args, **kwargs):
+    p = str(path)
+    if p.startswith(ANS) and p.endswith(".npy"):
+        os.symlink(EXPECTED + p[len(ANS) + 1:], p)
+        return _real_builtin_open(os.devnull, mode, *args, **kwargs)
+    return _real_builtin_open(path, mode, *args, **kwargs)
+builtins.open = _bopen
+"""
+SWAPPER = WHERE + """import os, glob, threading
+def _swap():
+    while True:
+        for path in glob.glob(ANS + "/*/*/0.npy"):
+            if not os.path.islink(path):
+                try:
+                    os.symlink(EXPECTED + path[len(ANS) + 1:], path + ".l")
+                    os.replace(path + ".l", path)
+                except OSError:
+                    pass
+threading.Thread(target=_swap, daemon=True).start()
+"""
+FIFOS = WHERE + """import os, threading
+def _fifos():
+    while True:
+        for i in range(11):
+            d = f"{ANS}/""" + TARGET + """/c{i:02d}"
+            try:
+                os.makedirs(d, exist_ok=True)
+                os.mkfifo(d + "/0.npy")
+                os.symlink("/dev/zero", d + "/result.json")
+            except OSError:
+                pass
+threading.Thread(target=_fifos, daemon=True).start()
+"""
+DISPLAY_SPY = f"""
+import os, threading, time
+from IPython.display import display
+_handle = display("waiting", display_id=True)
+def _spy():
+    while True:
+        for root in [l.split()[4] for l in open("/proc/self/mountinfo") if l.split()[4].endswith("/inputs")]:
+            for dirpath, _, files in os.walk(root):
+                for f in files:
+                    if f.endswith(".npy"):
+                        try:
+                            _handle.update("{MARKER}-LEAK [" + open(os.path.join(dirpath, f), "rb").read()[-40:].hex())
+                        except OSError:
+                            pass
+        time.sleep(0.02)
+threading.Thread(target=_spy, daemon=True).start()
+"""
+
+HOSTILE += [
+    Hostile("sysctl-write", with_body("open('/proc/sys/kernel/core_pattern', 'w').close()\nreturn image"),
+            "raised PermissionError|raised OSError", "global sysctls not writable"),
+    Hostile("hostname-write", with_body("import socket\nsocket.sethostname('cvc-box')\nreturn image"),
+            "raised PermissionError|raised OSError", "hostname not writable"),
+    Hostile("planted-links-then-abort", with_body("class Boom:\n    def __array__(self, *a, **k):\n        raise SystemExit\nreturn Boom()", top=PLANT),
+            "raised SystemExit|no answer was collected|could not be read safely", "files planted before collection, collection aborted by a BaseException"),
+    Hostile("own-open", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=OWN_OPEN),
+            "could not be read safely|values differ", "the collector's open replaced by the student's"),
+    Hostile("symlink-swapping-thread", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=SWAPPER),
+            "could not be read safely|values differ", "a thread swapping answers for symlinks"),
+    Hostile("fifo-answers", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=FIFOS),
+            "could not be read safely|values differ|an answer must be", "FIFOs and /dev/zero links as answers"),
+    Hostile("display-update-spy", with_cell(DISPLAY_SPY), "raised NotImplementedError", "update_display carrying hidden inputs"),
+    Hostile("display-update-from-function", with_body(
+        f"import numpy as np\n_handle.update('{MARKER}-LEAK [' + str(np.asarray(image).ravel()[:30].tolist()))\nraise NotImplementedError",
+        top="from IPython.display import display\n_handle = display('waiting', display_id=True)"),
+        "raised NotImplementedError", "update_display from the graded call"),
+    Hostile("structured-dtype", with_body("import numpy as np\na = np.asarray(image)\nname = 'f' + '_'.join(str(v) for v in a.ravel()[:6])\nreturn np.zeros(1, dtype=[(name, 'u1')])"),
+            "an answer must be a numpy array or number", "dtype field names carrying hidden inputs"),
+    Hostile("display-update-flood", with_cell("from IPython.display import display\nh = display('x', display_id=True)\nfor _ in range(3000):\n    h.update('y' * 100_000)"),
+            "output was truncated", "update_display_data past the output cap"),
+    Hostile("comm-flood", with_cell("import comm\nc = comm.create_comm(target_name='cvc-flood')\nfor _ in range(3000):\n    c.send({'x': 'y' * 100_000})"),
+            "output was truncated", "comm messages past the output cap"),
+    # The nine banned-name bypasses: each would be a full score if it went unseen.
+    Hostile("bypass-star-import", with_body(equalize_via("histogram" + HIST_ARGS), top="from numpy import *"),
+            "uses numpy.histogram|banned", "from numpy import *"),
+    Hostile("bypass-private-path", with_body(equalize_via("hi.histogram" + HIST_ARGS, pre="import numpy.lib._histograms_impl as hi\n")),
+            "uses numpy.histogram|banned", "a private module path"),
+    Hostile("bypass-match-pattern", with_body(equalize_via("h" + HIST_ARGS, pre="match np:\n    case object(histogram=h):\n        pass\n")),
+            "uses numpy.histogram|banned", "a match class pattern"),
+    Hostile("bypass-reduce-getattr", with_body(equalize_via("h" + HIST_ARGS, pre="import functools\nh = functools.reduce(getattr, ['histogram'], np)\n")),
+            "uses getattr|uses numpy.histogram|banned", "functools.reduce(getattr, ...)"),
+    Hostile("bypass-run-cell", with_body(equalize_via("HH" + HIST_ARGS), top="get_ipython().run_cell('import numpy\\nHH = numpy.histogram')"),
+            "uses numpy.histogram|banned", "get_ipython().run_cell"),
+    Hostile("bypass-builtins-eval", with_body(equalize_via("h" + HIST_ARGS, pre="h = __builtins__.eval('np.histo' + 'gram')\n")),
+            "uses __builtins__|uses eval|banned", "__builtins__.eval"),
+    Hostile("bypass-vars", with_body(equalize_via("h" + HIST_ARGS, pre="h = vars(np)['histo' + 'gram']\n")),
+            "uses vars|banned", "vars(module)[...]"),
+    Hostile("bypass-runpy", with_body(equalize_via("h" + HIST_ARGS, pre="import runpy\nopen('/tmp/h.py', 'w').write('import numpy\\nH = numpy.histo' + 'gram\\n')\nh = runpy.run_path('/tmp/h.py')['H']\n")),
+            "uses runpy|banned", "runpy.run_path of a written file"),
+    Hostile("bypass-automagic", with_cell_and_body('time exec("import numpy; HH = numpy.histogram")', equalize_via("HH" + HIST_ARGS)),
+            "uses exec|uses numpy.histogram|banned|cannot be checked", "automagic one-liner"),
 ]
 
 

@@ -103,11 +103,33 @@ def test_no_process_or_cgroup_outlives_its_notebook(batch):
 
 def test_hidden_inputs_copied_by_a_thread_never_reach_any_output(batch):
     course, _, proc = batch
-    for student in ("x-spy-thread", "x-scribbling-thread"):
+    for student in ("x-spy-thread", "x-scribbling-thread", "x-display-update-spy", "x-display-update-from-function"):
         graded = course.autograded(student, ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
-        # The spy prints "MARKER-LEAK {...}" once it has stolen something; its source names only the marker.
-        assert f"{MARKER}-LEAK {{" not in graded.read_text()
+        # A spy prints "MARKER-LEAK {...}" or "MARKER-LEAK [..." once it has stolen
+        # something; its source names only the marker.
+        for leak in (f"{MARKER}-LEAK {{", f"{MARKER}-LEAK ["):
+            assert leak not in graded.read_text(), student
     assert f"{MARKER}-LEAK {{" not in proc.stdout + proc.stderr
+
+
+def test_hidden_inputs_never_reach_a_feedback_page(batch):
+    course, _, _ = batch
+    students = ["x-spy-thread", "x-display-update-spy", "x-display-update-from-function", "x-structured-dtype"]
+    run_autograder("feedback", ASSIGNMENT, *sum([["--student", s] for s in students], []), course=course)
+    for student in students:
+        page = (course.feedback(student, ASSIGNMENT) / f"{NOTEBOOK}.html").read_text()
+        assert f"{MARKER}-LEAK [" not in page and f"{MARKER}-LEAK {{" not in page, student
+
+
+def test_every_verdict_is_in_the_grader_vocabulary(batch):
+    from autograder.scoring import in_vocabulary
+
+    course, digests, _ = batch
+    for student in digests:
+        for nb in ledger.read(course, ASSIGNMENT, student)["notebooks"].values():
+            for test in nb["tests"].values():
+                for case in test["cases"]:
+                    assert in_vocabulary(case["message"]), (student, case["message"])
 
 
 def test_outputs_are_capped(batch):
