@@ -97,7 +97,12 @@ def _insert_rules(nb, name: str, solutions: dict) -> None:
             f"solution cells. Never allowed: {always}, the attributes {attributes}, and `getattr` "
             "with a computed name.")
     if per_exercise:
-        text += " Not allowed in this notebook, because they would do an exercise for you:\n\n" + "\n".join(per_exercise)
+        text += (" Not allowed in this notebook, because they would do an exercise for you:\n\n"
+                 + "\n".join(per_exercise) + "\n\n"
+                 "**The guarantee.** A banned function used by any route (an alias, a private module path, "
+                 "a name built from strings, `exec`, or another library that calls it for you) loses that "
+                 "exercise's points, and your feedback says why. Your code is checked before it runs, and "
+                 "the hidden cases run with a trap on the banned functions themselves.")
     cell = nbformat.v4.new_markdown_cell(text)
     cell.metadata["nbgrader"] = {"grade": False, "solution": False, "locked": True,
                                  "grade_id": f"{name}-rules", "schema_version": 3}
