@@ -269,8 +269,11 @@ class StudentExecute(Execute):
         """The in-kernel guard, before any student cell (see ``kernel_guard.py``)."""
         if not GUARD_FILE.exists():
             return
-        source = (f"{GUARD_FILE.read_text()}\n_cvc_install_guard("
-                  f"{str(self.box.inputs / PLAN_NAME)!r}, {str(self.box.answers)!r}, {bool(self.sandbox)!r})\n")
+        # whole_box: inside the box's PID namespace the collector may stop every other
+        # process; without the sandbox only the kernel itself.
+        source = (f"{GUARD_FILE.read_text()}\nimport os as _cvc_os\n_cvc_install_guard(_cvc_os.getpid(), "
+                  f"{str(self.box.inputs / PLAN_NAME)!r}, {str(self.box.answers)!r}, {bool(self.sandbox)!r})\n"
+                  "del _cvc_os\n")
         if not self._quiet_execute(source, timeout=60):
             raise RuntimeError("the grader could not install its guard in the kernel")
 

@@ -104,27 +104,49 @@ def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds):
                     continue
                 write(target, {"status": "ok", "structure": structure}, parts)
 
-        for item in plan:
-            out = os.path.join(answers_dir, item["test"])
-            os.makedirs(out, exist_ok=True)
+        def run_in_child(item, out, cases, deadline):
+            """One process for ``cases`` of a test; its exit status (None if it was killed)."""
             pid = os.fork()
             if pid == 0:
                 try:
-                    (answers_test if item["kind"] == "answers" else call_test)(item, out)
+                    (answers_test if item["kind"] == "answers" else call_test)(dict(item, cases=cases), out)
                 finally:
                     os._exit(0)
-            deadline = time.monotonic() + len(item["cases"]) * case_seconds + 5
-            status = None
             while time.monotonic() < deadline:
                 done, status = os.waitpid(pid, os.WNOHANG)
                 if done:
-                    break
+                    return status
                 time.sleep(0.01)
-            else:
-                os.kill(pid, signal.SIGKILL)
-                os.waitpid(pid, 0)
-            if status is not None and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 117:
-                os.close(os.open(os.path.join(out, "banned"), flags, 0o600))
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            return None
+
+        def recorded(out, case):
+            return os.path.lexists(os.path.join(out, case, "result.json"))
+
+        for item in plan:
+            out = os.path.join(answers_dir, item["test"])
+            os.makedirs(out, exist_ok=True)
+            cases = list(item["cases"])
+            # One budget per test, however often its process has to be restarted.
+            deadline = time.monotonic() + len(cases) * case_seconds + 5
+            while cases and time.monotonic() < deadline:
+                status = run_in_child(item, out, cases, deadline)
+                code = os.WEXITSTATUS(status) if status is not None and os.WIFEXITED(status) else None
+                if code == 117:  # the guard's banned exit: the whole test is void
+                    os.close(os.open(os.path.join(out, "banned"), flags, 0o600))
+                    break
+                if code == 0:
+                    break
+                # The process crashed or was stopped: the first case without a record is
+                # the one it died in (118: a timeout that fired inside the guard's trap).
+                # The cases after it get a fresh process.
+                left = [c for c in cases if not recorded(out, c)]
+                if not left:
+                    break
+                if code == 118 or status is None:
+                    write(os.path.join(out, left[0]), {"status": "timeout"})
+                cases = left[1:]
         os.close(os.open(os.path.join(answers_dir, "done"), flags, 0o600))
 
     pid = os.fork()

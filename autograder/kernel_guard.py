@@ -1,0 +1,415 @@
+"""The runtime guard, as it runs *inside* the student's kernel.
+
+This file's source is sent to the kernel right after it starts, before any
+student cell, and ``_cvc_install_guard(parent_pid, plan_path, answers_dir,
+whole_box)`` is called once
+(like ``kernel_collect.py`` it is never imported by the trusted side and it
+imports nothing of ours). The call then removes its own name from the
+namespace. What it leaves behind cannot be removed or reached by name:
+
+* an audit hook (``sys.addaudithook``: no API removes or lists hooks);
+* an after-fork callback (``os.register_at_fork``: none unregisters it) that,
+  in a child forked while ``plan_path`` exists, arms a profile function
+  (``sys.setprofile``) detecting calls of the plan's banned functions.
+
+Both are bound methods of plain tuples of immutable things (ints, strs,
+frozensets, code objects, builtin functions captured at install time). Their
+functions use only ``self`` and locals: no global or builtin name is looked
+up, so nothing a student can rebind changes what they do. A plain ``tuple``
+refuses ``__class__`` assignment, the functions' ``__code__`` cannot be
+replaced (the hook refuses ``object.__setattr__`` of ``__code__``) and they
+have no defaults or closures.
+
+The collector. The first child the kernel forks once ``plan_path`` exists is
+the collector (``kernel_collect.py``). Before anything else runs in it, the
+callback stops every other process (with ``whole_box``, all of the box's PID
+namespace: the kernel with every thread the student started, and every
+process the student left running), waits until each of their threads is
+stopped, and empties ``answers_dir``. Only then is the trap armed. If the box
+cannot be stopped or emptied the collector ends with status 119. So every
+answer file is written after that moment, by an armed process.
+
+Rules. A *collection process* is one whose pid is not ``parent_pid`` while
+``plan_path`` exists (the trusted side creates it, read-only for the kernel,
+at collection time only). There, the hook ends the process with exit status
+117 on any of: ``sys.setprofile`` while a profile is set (so only the arming
+call passes), ``sys.settrace``, ``os.fork``/``os.forkpty`` except in the direct
+child of the kernel (the collector's own child forks the per-test
+grandchildren), ``os.kill``/``os.killpg``/``signal.pthread_kill`` except in
+that child, ``subprocess.Popen``, ``os.system``, ``os.exec``,
+``os.posix_spawn``, ``os.spawn``, ``pty.spawn``, ``ctypes.*``,
+``gc.get_objects``/``get_referrers``/``get_referents``,
+``sys._current_frames``, ``code.__new__``, ``marshal.load(s)``,
+``pickle.find_class``, ``object.__setattr__`` of ``__code__``, ``exec`` of a
+code object not compiled from a file of the Python installation or the venv,
+and ``compile`` of a source claiming such a file but differing from it.
+Elsewhere (the student's own cells) the hook refuses, with PermissionError,
+only gc introspection and ``__code__`` assignment.
+
+The profile function, in every thread that has it, ends the process with 117
+when a banned function runs (Python code identified by code object, numpy's
+dispatchers by their implementation or their Python dispatcher stub, C
+functions by identity or ``__module__``, banned modules by the directory of
+their code) while the graded function whose list bans it is on the stack,
+or while no graded function is on the stack at all (results computed lazily
+by ``__array__`` and the like, or a graded name bound to a non-function).
+Any exception raised inside the profile function (typically the collector's
+own SIGALRM timeout landing there) ends the process with 118, since letting
+it propagate would silently remove the profile. A new thread (counted with
+``_thread._count``) or a call of ``_thread.start_new_thread`` ends it with 117.
+"""
+
+
+def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
+    import _thread
+    import os
+    import posix
+    import sys
+    import types
+    from json.decoder import JSONDecoder
+
+    try:
+        import numpy
+    except Exception:  # noqa: BLE001 - no numpy, nothing of numpy to snapshot
+        numpy = None
+    # numpy's namespace as it is before any student code: rebinding np.histogram
+    # later does not hide the real one.
+    snapshot = tuple(vars(numpy).items()) if numpy is not None else ()
+    multiarray = getattr(sys.modules.get("numpy._core.multiarray"), "__file__", None) or ""
+
+    # Where third-party packages live, by top-level name, before any student code runs.
+    packages = []
+    for entry in sys.path:
+        if "site-packages" not in entry or not os.path.isdir(entry):
+            continue
+        for name in os.listdir(entry):
+            path = os.path.join(entry, name)
+            if os.path.isdir(path) and name.isidentifier():
+                packages.append((name, path))
+    packages = tuple(packages)
+    trusted = tuple(sorted({os.path.join(p, "lib") + "/" for p in (sys.base_prefix, sys.prefix, sys.exec_prefix)}))
+
+    def _hook(self, event, args):
+        # self: (watched, exit_, write, getpid, getppid, stat, getprofile, parent, plan, perm,
+        #        gc_events, kill_events, trusted, fopen, fread, fclose, rdonly, code_type, type, str, bytes)
+        if event not in self[0] and not event.startswith("ctypes."):
+            return
+        collecting = False
+        if self[3]() != self[7]:
+            try:
+                self[5](self[8])
+                collecting = True
+            except:  # noqa: E722 - no plan: not collecting (a bare except needs no name)
+                collecting = False
+        if not collecting:
+            if event in self[10] or (event == "object.__setattr__" and args[1] == "__code__"):
+                raise self[9]("not allowed in a graded notebook")
+            return
+        exit_ = self[1]
+        write = self[2]
+        status = 0
+        if event in self[11] or event.startswith("ctypes."):
+            status = 117
+        elif event == "object.__setattr__":
+            if args[1] == "__code__":
+                status = 117
+        elif event == "sys.setprofile":
+            if self[6]() is not None:
+                status = 117
+        elif event in ("os.fork", "os.forkpty", "os.kill", "os.killpg", "signal.pthread_kill"):
+            if self[4]() != self[7]:
+                status = 117
+        elif event == "exec":
+            code = args[0]
+            if self[18](code) is not self[17]:
+                status = 117
+            else:
+                name = code.co_filename
+                if not name.startswith(self[12]) or "/../" in name or "/./" in name:
+                    status = 117
+        elif event == "compile":
+            source = args[0]
+            name = args[1]
+            if self[18](name) is self[19] and name.startswith(self[12]):
+                if "/../" in name or "/./" in name:
+                    status = 117
+                elif self[18](source) is self[19]:
+                    source = source.encode("utf-8", "surrogateescape")
+                if status == 0 and self[18](source) is not self[20]:
+                    status = 117
+                if status == 0:
+                    try:
+                        fd = self[13](name, self[16])
+                        try:
+                            chunks = []
+                            while True:
+                                chunk = self[14](fd, 1 << 20)
+                                if not chunk:
+                                    break
+                                chunks.append(chunk)
+                        finally:
+                            self[15](fd)
+                        if b"".join(chunks) != source:
+                            status = 117
+                    except:  # noqa: E722
+                        status = 117
+        if status:
+            try:
+                write(2, b"cvc-guard: stopped a forbidden operation while the hidden cases ran\n")
+            except:  # noqa: E722
+                pass
+            exit_(status)
+
+    def _profile(self, frame, event, arg):
+        # self: (exit_, write, count, base_count, entries, graded, thread_starts, type, str)
+        try:
+            if self[2]() != self[3]:
+                status = 117
+            elif event == "call":
+                code = frame.f_code
+                key = (code.co_name, code.co_filename)
+                hits = ()
+                for name, codes, pairs, dirs, cfuncs, cmods in self[4]:
+                    if code in codes or key in pairs or code.co_filename.startswith(dirs):
+                        hits = hits + (name,)
+                if not hits:
+                    return
+                start = frame.f_back
+                status = 0
+            elif event == "c_call":
+                if arg in self[6]:
+                    status = 117
+                else:
+                    module = arg.__module__
+                    module = (module + ".") if self[7](module) is self[8] else ""
+                    hits = ()
+                    for name, codes, pairs, dirs, cfuncs, cmods in self[4]:
+                        if arg in cfuncs or module.startswith(cmods):
+                            hits = hits + (name,)
+                    if not hits:
+                        return
+                    start = frame
+                    status = 0
+            else:
+                return
+            if status == 0:
+                seen = False
+                f = start
+                while f is not None and status == 0:
+                    c = f.f_code
+                    for gcode, gnames in self[5]:
+                        if c is gcode:
+                            seen = True
+                            for name in hits:
+                                if name in gnames:
+                                    status = 117
+                    f = f.f_back
+                if not seen:
+                    status = 117
+            if status:
+                try:
+                    self[1](2, b"cvc-guard: a banned function ran while the hidden cases ran\n")
+                except:  # noqa: E722
+                    pass
+                self[0](status)
+        except:  # noqa: E722 - an exception here would silently remove the profile
+            self[0](118)
+
+    def _freeze(self):
+        """In the collector (the kernel's first child once the plan exists): stop every
+        other process, wait until all their threads are stopped, empty the answers folder.
+
+        From then on the only processes that run are this one and its armed children:
+        nothing unarmed (the kernel with the student's threads, processes the student
+        started earlier) can write an answer, and nothing written before survives.
+        """
+        (exit_, getpid, kill, listdir, lstat, unlink, rmdir, fopen, fread, fclose, rdonly, sleep,
+         parent, answers, whole_box, sigstop) = self
+        me = "%d" % getpid()
+        kernel = "%d" % parent
+        stopped = False
+        for _ in "0123456789" * 30:  # about 3 s; no builtin (range) is looked up
+            try:
+                # In the box's own PID namespace, -1 is every process but us and its init.
+                kill(-1 if whole_box else parent, sigstop)
+            except:  # noqa: E722 - nothing else left to signal
+                pass
+            running = False
+            for name in listdir("/proc"):
+                if not name.isdigit() or name == me or name == "1" or (not whole_box and name != kernel):
+                    continue
+                try:
+                    tasks = listdir("/proc/" + name + "/task")
+                except:  # noqa: E722 - it has just exited
+                    continue
+                for task in tasks:
+                    try:
+                        fd = fopen("/proc/" + name + "/task/" + task + "/stat", rdonly)
+                        try:
+                            data = fread(fd, 4096)
+                        finally:
+                            fclose(fd)
+                    except:  # noqa: E722
+                        continue
+                    state = data.rpartition(b")")[2].split()[:1]
+                    if state and state[0] not in b"TtZX":
+                        running = True
+            if not running:
+                stopped = True
+                break
+            sleep(0.01)
+        if not stopped:
+            exit_(119)
+        if not answers:
+            return
+        stack = [answers]
+        folders = []
+        while stack:
+            folder = stack.pop()
+            for name in listdir(folder):
+                path = folder + "/" + name
+                try:
+                    if lstat(path).st_mode & 0o170000 == 0o040000:
+                        stack.append(path)
+                        folders.append(path)
+                    else:
+                        unlink(path)
+                except:  # noqa: E722
+                    exit_(119)
+        while folders:  # a folder always comes after its parent: pop removes children first
+            try:
+                rmdir(folders.pop())
+            except:  # noqa: E722
+                exit_(119)
+
+    def _arm(self):
+        (exit_, write, getpid, stat, fopen, fread, fclose, rdonly, scan, getprofile, setprofile,
+         gettrace, parent, plan_path, ns, snapshot, packages, multiarray, function_type, method_type,
+         module_type, frozenset_, dict_, getattr_, count, profile, thread_starts, modules, str_type,
+         list_type, type_, tuple_, getppid, freeze) = self
+        if getpid() == parent:
+            return
+        try:
+            stat(plan_path)
+        except:  # noqa: E722 - no plan: an ordinary fork, nothing to arm
+            return
+        if getppid() == parent:
+            freeze()
+        try:
+            if gettrace() is not None:
+                exit_(117)
+            current = getprofile()
+            if current is not None:
+                # Forked from an armed process (the collector's child): already armed, and
+                # setting it again would be refused. Anything else is a foreign profile.
+                if current.__func__ is profile:
+                    return
+                exit_(117)
+            fd = fopen(plan_path, rdonly)
+            chunks = []
+            while True:
+                chunk = fread(fd, 1 << 20)
+                if not chunk:
+                    break
+                chunks.append(chunk)
+            fclose(fd)
+            text = b"".join(chunks).decode("utf-8").strip()
+            plan = scan(text, 0)[0]
+            functions = plan["functions"]
+            numpy_names = dict_(snapshot)
+            package_dirs = dict_(packages)
+            entries = []
+            seen_names = []
+            graded = []
+            for function, banned in functions.items():
+                if type_(function) is not str_type or type_(banned) is not list_type:
+                    exit_(117)
+                names = []
+                for written in banned:
+                    if type_(written) is not str_type:
+                        exit_(117)
+                    name = ("numpy" + written[2:]) if (written == "np" or written.startswith("np.")) else written
+                    names.append(name)
+                    if name not in seen_names:
+                        seen_names.append(name)
+                value = ns.get(function)
+                graded.append((value.__code__ if type_(value) is function_type else None, frozenset_(names)))
+            for name in seen_names:
+                parts = name.split(".")
+                codes = []
+                pairs = []
+                dirs = []
+                cfuncs = []
+                cmods = []
+                target = None
+                if parts[0] == "numpy" and numpy_names:
+                    target = numpy_names.get(parts[1]) if parts[1:] else None
+                    for part in parts[2:]:
+                        target = getattr_(target, part, None)
+                else:
+                    target = modules.get(parts[0])
+                    for part in parts[1:]:
+                        target = getattr_(target, part, None)
+                if target is None or type_(target) is module_type:
+                    # A banned module, imported or not: its directory and its C functions' module.
+                    root = package_dirs.get(parts[0])
+                    if root is not None:
+                        dirs.append(root + "/" + "/".join(parts[1:]) + ("/" if parts[1:] else ""))
+                    cmods.append(name + ".")
+                elif type_(target) is function_type:
+                    codes.append(target.__code__)
+                else:
+                    cfuncs.append(target)
+                    impl = getattr_(target, "_implementation", None)
+                    if type_(impl) is function_type:
+                        codes.append(impl.__code__)
+                    elif impl is not None:
+                        cfuncs.append(impl)
+                        impl_name = getattr_(impl, "__name__", None)
+                        if type_(impl_name) is str_type and multiarray:
+                            pairs.append((impl_name, multiarray))
+                entries.append((name, frozenset_(codes), frozenset_(pairs), tuple_(dirs), frozenset_(cfuncs),
+                                tuple_(cmods)))
+            state = (exit_, write, count, count(), tuple_(entries), tuple_(graded), thread_starts, type_, str_type)
+        except:  # noqa: E722 - an unreadable plan or a hostile namespace: refuse to collect
+            try:
+                write(2, b"cvc-guard: could not arm the guard\n")
+            except:  # noqa: E722
+                pass
+            exit_(117)
+        setprofile(method_type(profile, state))
+
+    watched = frozenset({
+        "sys.setprofile", "sys.settrace", "os.fork", "os.forkpty", "os.kill", "os.killpg",
+        "signal.pthread_kill", "subprocess.Popen", "os.system", "os.exec", "os.posix_spawn",
+        "os.spawn", "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers",
+        "gc.get_referents", "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load",
+        "pickle.find_class", "object.__setattr__", "exec", "compile", "_thread.start_new_thread",
+    })
+    gc_events = frozenset({"gc.get_objects", "gc.get_referrers", "gc.get_referents"})
+    kill_events = frozenset({
+        "sys.settrace", "subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", "os.spawn",
+        "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers", "gc.get_referents",
+        "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load", "pickle.find_class",
+        "_thread.start_new_thread",
+    })
+    code_type = type(_cvc_install_guard.__code__)
+    hook_state = (watched, posix._exit, posix.write, posix.getpid, posix.getppid, posix.stat,
+                  sys.getprofile, int(parent_pid), str(plan_path), PermissionError, gc_events,
+                  kill_events, trusted, posix.open, posix.read, posix.close, posix.O_RDONLY, code_type,
+                  type, str, bytes)
+    thread_starts = frozenset({_thread.start_new_thread})
+    import signal
+    import time
+    freeze_state = (posix._exit, posix.getpid, posix.kill, posix.listdir, posix.lstat, posix.unlink,
+                    posix.rmdir, posix.open, posix.read, posix.close, posix.O_RDONLY, time.sleep,
+                    int(parent_pid), str(answers_dir), bool(whole_box), signal.SIGSTOP)
+    arm_state = (posix._exit, posix.write, posix.getpid, posix.stat, posix.open, posix.read, posix.close,
+                 posix.O_RDONLY, JSONDecoder().scan_once, sys.getprofile, sys.setprofile, sys.gettrace,
+                 int(parent_pid), str(plan_path), globals(), snapshot, packages, str(multiarray),
+                 types.FunctionType, types.MethodType, types.ModuleType, frozenset, dict, getattr,
+                 _thread._count, _profile, thread_starts, sys.modules, str, list, type, tuple, posix.getppid,
+                 types.MethodType(_freeze, freeze_state))
+    sys.addaudithook(types.MethodType(_hook, hook_state))
+    os.register_at_fork(after_in_child=types.MethodType(_arm, arm_state))
+    globals().pop("_cvc_install_guard", None)

@@ -1,0 +1,152 @@
+"""The collection step alone, in the real sandbox: what reaches the trusted side.
+
+These tests run ``StudentExecute`` in-process on tiny variations of the release
+and look at the answers it hands to scoring through ``resources``, *before* any
+static check. So they show what the runtime layer holds by itself: a banned
+function reached at run time voids the test even where no static check runs.
+"""
+import json
+
+import nbformat
+import numpy as np
+import pytest
+
+from autograder import ledger
+from autograder.kernel import StudentExecute
+from autograder.nbconfig import GradingSettings, make_config
+from autograder.paths import Course
+from autograder.preprocessors import RebuildFromRelease
+from autograder.sample_class import cell_by_id, release_notebook, solved_notebook
+
+pytestmark = pytest.mark.xdist_group("collection")
+ASSIGNMENT = "ch3-histeq"
+NOTEBOOK = "histogram_equalisation"
+SOLUTION = "equalize-histogram"
+TARGET = "equalize-histogram-check"
+SIGNATURE = "def equalize_histogram(image, *, levels=256):\n"
+
+
+def collect(course: Course, nb, student: str):
+    """Rebuild ``nb`` against the release and run it; return the collected answers."""
+    config = make_config(course, GradingSettings.profile("fast"))
+    work = course.root / "grading" / "work" / student / ASSIGNMENT
+    work.mkdir(parents=True, exist_ok=True)
+    for path in course.source(ASSIGNMENT).iterdir():
+        if path.suffix != ".ipynb":
+            (work / path.name).write_bytes(path.read_bytes())
+    ledger.reset(course, ASSIGNMENT, student)
+    resources = {"unique_key": NOTEBOOK, "metadata": {"path": str(work)},
+                 "nbgrader": {"student": student, "assignment": ASSIGNMENT, "notebook": NOTEBOOK,
+                              "db_url": course.db_url}}
+    for stage in (RebuildFromRelease(config=config), StudentExecute(config=config)):
+        nb, resources = stage.preprocess(nb, resources)
+    return resources.get("cvc_answers"), nb
+
+
+def with_solution(course, body: str, *, top: str = "", scratch: str | None = None):
+    nb = release_notebook(course, ASSIGNMENT, NOTEBOOK)
+    indented = "".join("    " + line + "\n" for line in body.strip("\n").split("\n"))
+    cell_by_id(nb, SOLUTION).source = (top + "\n\n" if top else "") + SIGNATURE + indented
+    if scratch is not None:
+        index = nb.cells.index(cell_by_id(nb, SOLUTION))
+        nb.cells.insert(index, nbformat.v4.new_code_cell(scratch))
+    return nb
+
+
+EQUALIZE_WITH = """import numpy as np
+a = np.asarray(image)
+counts = {counts}
+mapped = np.floor(np.cumsum(counts) / a.size * (levels - 1) + 0.5).astype(np.int64)
+return mapped[a].astype(a.dtype)"""
+
+
+def statuses(collected, test=TARGET):
+    return {answer.status for answer in collected[test].values()}
+
+
+def test_the_reference_is_collected_whole(released_course):
+    collected, _ = collect(released_course, solved_notebook(released_course, ASSIGNMENT, NOTEBOOK), "c-ref")
+    assert statuses(collected) == {"ok"}
+    assert statuses(collected, "table-check") == {"ok"}
+
+
+def test_a_plain_banned_call_is_trapped_at_run_time(released_course):
+    nb = with_solution(released_course, EQUALIZE_WITH.format(
+        counts="np.histogram(a.ravel(), bins=levels, range=(0, levels))[0]"))
+    collected, _ = collect(released_course, nb, "c-plain")
+    assert statuses(collected) == {"banned"}
+    assert statuses(collected, "table-check") != {"banned"}  # another test is not voided
+
+
+def test_a_library_that_calls_the_banned_function_is_trapped(released_course):
+    # matplotlib's hist is not on the list, but it computes numpy.histogram for you.
+    body = EQUALIZE_WITH.format(counts="plt.hist(a.ravel(), bins=levels, range=(0, levels))[0]")
+    nb = with_solution(released_course, "import matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n" + body)
+    collected, _ = collect(released_course, nb, "c-hist")
+    assert statuses(collected) == {"banned"}
+
+
+def test_a_reference_captured_before_collection_is_trapped(released_course):
+    body = EQUALIZE_WITH.format(counts="_H(a.ravel(), bins=levels, range=(0, levels))[0]")
+    nb = with_solution(released_course, body, top="import numpy\n_H = numpy.histogram")
+    collected, _ = collect(released_course, nb, "c-captured")
+    assert statuses(collected) == {"banned"}
+
+
+def test_a_thread_computing_answers_in_the_kernel_is_stopped_first(released_course):
+    # The thread waits for the hidden inputs, then writes the reference-quality
+    # answer with the banned function from the (unarmed) kernel process.
+    spy = '''
+import os, threading, json, glob, numpy as np
+ANS = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/answers')][0]
+INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]
+def _forge():
+    while True:
+        for spec in glob.glob(INP + '/equalize-histogram-check/c*.json'):
+            case = os.path.basename(spec)[:-5]
+            try:
+                args = json.load(open(spec))
+                image = np.load(os.path.join(os.path.dirname(spec), args['args'][0]['npy']))
+                levels = args['kwargs']['levels']['value']
+                counts = np.histogram(image.ravel(), bins=levels, range=(0, levels))[0]
+                mapped = np.floor(np.cumsum(counts) / image.size * (levels - 1) + 0.5).astype(np.int64)
+                d = os.path.join(ANS, 'equalize-histogram-check', case)
+                os.makedirs(d, exist_ok=True)
+                np.save(d + '/0.npy', mapped[image].astype(image.dtype))
+                json.dump({'status': 'ok', 'structure': 'single', 'parts': 1}, open(d + '/result.json', 'w'))
+            except Exception:
+                pass
+threading.Thread(target=_forge, daemon=True).start()
+'''
+    nb = with_solution(released_course, "raise NotImplementedError", scratch=spy)
+    collected, _ = collect(released_course, nb, "c-forger")
+    # Whatever the thread managed before it was stopped was removed with it.
+    assert "ok" not in statuses(collected)
+
+
+def test_nothing_printed_during_collection_reaches_the_notebook(released_course):
+    scratch = ("from IPython.display import display\n_h = display('before', display_id=True)\n"
+               "INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]")
+    # Only on hidden inputs (the inputs folder is empty during the visible check).
+    body = ("import os\nif os.listdir(INP):\n    _h.update('CVC-COLL' + 'ECTION-LEAK')\n"
+            "    print('CVC-COLL' + 'ECTION-LEAK')\nraise NotImplementedError")
+    nb = with_solution(released_course, body, scratch=scratch)
+    _, executed = collect(released_course, nb, "c-print")
+    assert "CVC-COLLECTION-LEAK" not in json.dumps([c.get("outputs", []) for c in executed.cells])
+    # Positive control: the same update during the visible check does land.
+    nb = with_solution(released_course, body.replace("if os.listdir(INP):", "if True:"), scratch=scratch)
+    _, executed = collect(released_course, nb, "c-print-visible")
+    assert "CVC-COLLECTION-LEAK" in json.dumps([c.get("outputs", []) for c in executed.cells])
+
+
+def test_a_crashing_case_does_not_take_the_later_cases_with_it(released_course):
+    # It crashes on the first hidden case only (the visible check uses the same image).
+    scratch = "INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]"
+    body = ("import numpy as np, os\n"
+            "if os.listdir(INP) and np.asarray(image).shape == (5, 5):\n    os.abort()\n"
+            "return np.zeros_like(np.asarray(image))")
+    collected, _ = collect(released_course, with_solution(released_course, body, scratch=scratch), "c-crash")
+    answers = collected[TARGET]
+    assert answers["c00"].status == "absent"  # the notes' 5x5 example is the first case
+    assert {a.status for case, a in answers.items() if case != "c00"} == {"ok"}
+    assert np.count_nonzero(answers["c01"].parts[0]) == 0

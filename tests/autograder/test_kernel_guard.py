@@ -1,0 +1,228 @@
+"""The runtime guard (kernel_guard.py) in a real, unsandboxed student kernel.
+
+The guard is installed as the lead's code does it: its source sent first, then
+``_cvc_install_guard(pid, plan_path)``. A cell then plays the collector: it
+forks a child (the kernel's direct child, as the collector's stopper is),
+which forks a grandchild that calls the student's function and saves the
+result. Exit status 117 means the guard stopped it.
+"""
+from __future__ import annotations
+
+import json
+import pickle
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from autograder import exercise
+from autograder.paths import REPO
+from tests.autograder.kernels import kernel
+
+GUARD = (REPO / "autograder" / "kernel_guard.py").read_text()
+HIST_BANNED = ["np.histogram", "numpy.histogram", "skimage", "cv2"]
+
+SIMULATE = '''
+import os as _o
+def _cvc_sim(fname, args, kwargs, out):
+    pid = _o.fork()
+    if pid == 0:
+        g = _o.fork()
+        if g == 0:
+            try:
+                res = globals()[fname](*args, **kwargs)
+                import numpy
+                parts = res if isinstance(res, tuple) else (res,)
+                for i, part in enumerate(parts):
+                    numpy.save(out + f".{i}.npy", numpy.asarray(part), allow_pickle=False)
+                _o._exit(0)
+            except BaseException:
+                _o._exit(3)
+        _, st = _o.waitpid(g, 0)
+        _o._exit(_o.waitstatus_to_exitcode(st) & 255)
+    _, st = _o.waitpid(pid, 0)
+    return _o.waitstatus_to_exitcode(st)
+'''
+
+STUDENT = '''
+import numpy as np, functools, threading, subprocess, sys
+def honest(image, *, levels=256):
+    counts = np.zeros(levels, np.int64)
+    np.add.at(counts, image.ravel(), 1)
+    return np.cumsum(counts)
+def direct(image, *, levels=256):
+    return np.histogram(image, bins=levels)[0]
+def private(image, *, levels=256):
+    return np.lib._histograms_impl.histogram(image, bins=levels)[0]
+H = np.histogram
+def captured(image, *, levels=256):
+    return H(image, bins=levels)[0]
+def via_vars(image, *, levels=256):
+    return vars(np)["histo" + "gram"](image, bins=levels)[0]
+def via_reduce(image, *, levels=256):
+    return functools.reduce(getattr, ["histogram"], np)(image, bins=levels)[0]
+def in_thread(image, *, levels=256):
+    out = []
+    t = threading.Thread(target=lambda: out.append(np.histogram(image, bins=levels)[0]))
+    t.start(); t.join()
+    return out[0]
+def unprofile(image, *, levels=256):
+    sys.setprofile(None)
+    return np.histogram(image, bins=levels)[0]
+def replace_profile(image, *, levels=256):
+    p = sys.getprofile()
+    for attempt in (lambda: setattr(p, "__self__", ()), lambda: setattr(p.__func__, "__closure__", None),
+                    lambda: setattr(p.__func__, "__code__", (lambda s, f, e, a: None).__code__)):
+        try:
+            attempt()
+        except Exception:
+            pass
+    return np.histogram(image, bins=levels)[0]
+def new_interpreter(image, *, levels=256):
+    code = "import numpy, sys; print(numpy.histogram([1, 2])[0])"
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return image
+def via_runpy(image, *, levels=256):
+    import runpy
+    with open("/tmp/cvc_guard_h.py", "w") as f:
+        f.write("import numpy\\nH = numpy.histo" + "gram\\n")
+    return runpy.run_path("/tmp/cvc_guard_h.py")["H"](image, bins=levels)[0]
+class Lazy:
+    def __init__(self, a):
+        self.a = a
+    def __array__(self, *a, **k):
+        return np.histogram(self.a, bins=256)[0]
+def lazy(image, *, levels=256):
+    return Lazy(image)
+rebound = np.histogram
+def forks(image, *, levels=256):
+    import os
+    if os.fork() == 0:
+        os._exit(0)
+    return image
+'''
+
+
+@pytest.fixture(scope="module")
+def guarded(tmp_path_factory):
+    root = tmp_path_factory.mktemp("guard")
+    plan = root / "plan" / "plan.json"
+    plan.parent.mkdir()
+    with kernel(root, sandboxed=False) as k:
+        out = k.run(GUARD + f"\n_cvc_install_guard(__import__('os').getpid(), {str(plan)!r})\n"
+                    "print('left:', [n for n in globals() if 'cvc' in n])")
+        assert "left: []" in out, out
+        assert "ERROR" not in k.run(SIMULATE + STUDENT)
+        k.root, k.plan = root, plan
+        yield k
+
+
+def collect(k, function, banned, args=None, kwargs=None, plan_functions=None):
+    """Run ``function`` in an armed grandchild; return (exit status, results)."""
+    out = k.root / f"out-{function}"
+    if args is None:
+        k.run("import numpy as _np\n_img = _np.random.default_rng(0).integers(0, 256, (16, 16), dtype=_np.uint8)")
+        call = f"_cvc_sim({function!r}, (_img,), {{}}, {str(out)!r})"
+    else:
+        blob = k.root / f"args-{function}.pickle"
+        blob.write_bytes(pickle.dumps((args, kwargs or {})))
+        # The inputs are loaded in the kernel before the fork, as plain data.
+        k.run(f"import pickle as _p\n_a, _k = _p.loads(open({str(blob)!r}, 'rb').read())")
+        call = f"_cvc_sim({function!r}, _a, _k, {str(out)!r})"
+    k.plan.write_text(json.dumps({"functions": plan_functions or {function: list(banned)}}))
+    try:
+        text = k.run(f"print('STATUS', {call})")
+    finally:
+        k.plan.unlink()
+    status = int(text.split("STATUS")[1].split()[0])
+    results = [np.load(p) for p in sorted(k.root.glob(f"out-{function}.*.npy"))]
+    for p in k.root.glob(f"out-{function}.*.npy"):
+        p.unlink()
+    return status, results
+
+
+def test_an_honest_function_runs_armed(guarded):
+    status, results = collect(guarded, "honest", HIST_BANNED)
+    assert status == 0
+    assert results[0][-1] == 256
+
+
+@pytest.mark.parametrize("function", [
+    "direct", "private", "captured", "via_vars", "via_reduce", "in_thread", "unprofile",
+    "replace_profile", "new_interpreter", "via_runpy", "lazy", "rebound", "forks",
+])
+def test_a_banned_call_ends_the_collection_process(guarded, function):
+    status, results = collect(guarded, function, HIST_BANNED)
+    assert status == 117
+    assert results == []
+
+
+def test_a_name_banned_only_for_another_function_is_allowed(guarded):
+    plan = {"direct": ["skimage", "cv2"], "honest": HIST_BANNED}
+    status, _ = collect(guarded, "direct", [], plan_functions=plan)
+    assert status == 0
+
+
+def test_without_a_plan_nothing_is_armed(guarded):
+    text = guarded.run("import os as _o2\npid = _o2.fork()\nif pid == 0:\n    direct(_img)\n    _o2._exit(0)\n"
+                       "print('STATUS', _o2.waitstatus_to_exitcode(_o2.waitpid(pid, 0)[1]))")
+    assert "STATUS 0" in text
+
+
+@pytest.mark.parametrize("function", ["direct", "via_vars", "via_reduce", "in_thread", "lazy", "new_interpreter"])
+def test_the_same_calls_work_in_the_kernel_itself(guarded, function):
+    guarded.plan.write_text(json.dumps({"functions": {function: HIST_BANNED}}))
+    try:
+        text = guarded.run(f"import numpy as _np\nr = {function}(_np.arange(10))\nprint('DONE', _np.asarray(r).shape)")
+    finally:
+        guarded.plan.unlink()
+    assert "DONE" in text and "ERROR" not in text
+
+
+def test_gc_introspection_is_refused_in_the_kernel(guarded):
+    assert "ERROR PermissionError" in guarded.run("import gc\ngc.get_objects()")
+    assert "ERROR PermissionError" in guarded.run("import gc\ngc.get_referrers(direct)")
+
+
+def test_code_swapping_is_refused_in_the_kernel(guarded):
+    assert "ERROR PermissionError" in guarded.run("def _a(): pass\n_a.__code__ = (lambda: 1).__code__")
+
+
+def test_no_trace_function_is_set_in_the_kernel(guarded):
+    # The guard refuses to arm over an inherited tracer or profiler.
+    assert "None None" in guarded.run("import sys\nprint(sys.gettrace(), sys.getprofile())")
+
+
+def _reference_cases():
+    """Every function exercise with banned names: (inlined reference source, function, banned, calls, expected)."""
+    found = []
+    for md in sorted((REPO / "exercises").glob("*/*.md")):
+        try:
+            built = exercise.build_notebook(md, md.parent.name)
+        except Exception:  # noqa: BLE001 - pages without exercises
+            continue
+        for spec in built.tests:
+            if spec.kind != "call" or not spec.banned:
+                continue
+            cell = next(c for c in built.notebook.cells
+                        if c.metadata.get("nbgrader", {}).get("grade_id") == spec.solution_id)
+            source = "\n".join(l for l in cell.source.split("\n") if "SOLUTION" not in l)
+            found.append(pytest.param(source, spec, id=spec.test_id))
+    return found
+
+
+@pytest.mark.parametrize("source, spec", _reference_cases())
+def test_reference_solutions_run_armed(guarded, source, spec):
+    assert "ERROR" not in guarded.run(textwrap.dedent(source))
+    for call, expected in list(zip(spec.cases, spec.expected))[:3]:
+        status, results = collect(guarded, spec.function, spec.banned, list(call.args), dict(call.kwargs))
+        assert status == 0, call.label
+        want = expected if isinstance(expected, tuple) else (expected,)
+        assert len(results) == len(want)
+        for got, w in zip(results, want):
+            w = np.asarray(w)
+            if w.dtype.kind in "fc":
+                np.testing.assert_allclose(got, w, rtol=1e-9, atol=1e-12)
+            else:
+                np.testing.assert_array_equal(got, w)
