@@ -2,8 +2,9 @@
 
 The guard is installed as the lead's code does it: its source sent first, then
 ``_cvc_install_guard(pid, plan_path)``. A cell then plays the collector: it
-forks a child (the kernel's direct child, as the collector's stopper is),
-which forks a grandchild that calls the student's function and saves the
+forks a child (the kernel's direct child, as the collector is; the guard
+stops the kernel then, and the child lets it go on at the end), which forks a
+grandchild that calls the student's function and saves the
 result. Exit status 117 means the guard stopped it.
 """
 from __future__ import annotations
@@ -40,6 +41,9 @@ def _cvc_sim(fname, args, kwargs, out):
             except BaseException:
                 _o._exit(3)
         _, st = _o.waitpid(g, 0)
+        # The guard stopped the kernel when this child was forked, as it does for the
+        # real collector; here the kernel must go on, to read the result.
+        _o.kill(_o.getppid(), 18)
         _o._exit(_o.waitstatus_to_exitcode(st) & 255)
     _, st = _o.waitpid(pid, 0)
     return _o.waitstatus_to_exitcode(st)
@@ -226,3 +230,40 @@ def test_reference_solutions_run_armed(guarded, source, spec):
                 np.testing.assert_allclose(got, w, rtol=1e-9, atol=1e-12)
             else:
                 np.testing.assert_array_equal(got, w)
+
+
+FREEZE_PROBE = '''
+import os as _o
+def _cvc_freeze_probe(out):
+    pid = _o.fork()
+    if pid == 0:
+        with open(f"/proc/{_o.getppid()}/stat") as f:
+            state = f.read().rpartition(")")[2].split()[0]
+        with open(out, "w") as f:
+            f.write(state + " " + ",".join(sorted(_o.listdir(ANSWERS))))
+        _o.kill(_o.getppid(), 18)
+        _o._exit(0)
+    _o.waitpid(pid, 0)
+'''
+
+
+def test_the_collector_stops_the_kernel_and_empties_the_answers(tmp_path):
+    plan = tmp_path / "plan" / "plan.json"
+    plan.parent.mkdir()
+    answers = tmp_path / "answers"
+    (answers / "planted" / "deep").mkdir(parents=True)
+    (answers / "planted" / "deep" / "0.npy").write_text("forged before collection")
+    (answers / "link").symlink_to("/etc/passwd")
+    out = tmp_path / "probe.txt"
+    with kernel(tmp_path, sandboxed=False) as k:
+        k.run(GUARD + f"\n_cvc_install_guard(__import__('os').getpid(), {str(plan)!r}, {str(answers)!r}, False)\n"
+              f"ANSWERS = {str(answers)!r}\n" + FREEZE_PROBE)
+        # Positive control: a fork before the plan exists stops nothing and empties nothing.
+        k.run(f"_cvc_freeze_probe({str(out)!r})")
+        state, entries = out.read_text().split(" ")
+        assert state in "RS" and entries == "link,planted"
+        plan.write_text(json.dumps({"functions": {}}))
+        k.run(f"_cvc_freeze_probe({str(out)!r})")
+        state, entries = out.read_text().split(" ")
+        assert state == "T" and entries == ""
+    assert Path("/etc/passwd").exists()  # the link was removed, not followed
