@@ -3,9 +3,13 @@
 Runs in the instructor's process after ``StudentExecute`` and before nbgrader's
 ``SaveAutoGrades``. It rewrites each test cell's outputs into a verdict that
 ``nbgrader.utils.determine_grade`` understands: an ``error`` output for 0, an
-``execute_result`` holding the partial score otherwise. Messages never contain
-hidden inputs, expected values or the student's own exception text for a
-hidden case (which could echo the inputs).
+``execute_result`` holding the partial score otherwise.
+
+The answers come from ``resources["cvc_answers"]``, read by
+:mod:`autograder.answers` before the kernel's box was removed. Verdicts use a
+closed vocabulary (``VERDICT_PATTERNS``): never a hidden input, an expected
+value, the student's exception text, or anything the student's answer controls
+freely (its shape, its count of wrong values, dtype field names, class names).
 """
 from __future__ import annotations
 
@@ -201,6 +205,10 @@ class TrustedScoring(NbGraderPreprocessor):
             if violations:
                 ledger.add_reason(course, assignment, student, notebook,
                                   f"{entry['solution']}: " + "; ".join(violations))
+            elif any(v.message == BANNED for v in verdicts):
+                ledger.add_reason(course, assignment, student, notebook,
+                                  f"{entry['solution']}: the hidden cases were stopped because a banned "
+                                  "function ran (caught at run time)")
             passed = sum(v.passed for v in verdicts)
             score = round(entry["points"] * passed / len(verdicts), 2)
             # Whether the student's own run of the visible check raised: kept for
