@@ -5,29 +5,41 @@ submission in parallel worker processes (``--jobs``); the last runs in this
 process alone, because it is the only one allowed to write the gradebook:
 
 1. ``stage_files``: copy the submission aside; a notebook that is missing,
-   oversized, not UTF-8, not JSON or not nbformat 4 is replaced by the blank
-   release, with the reason recorded (the submitted file is never modified);
+   a symbolic link, not a regular file, oversized, not UTF-8, not JSON or not
+   nbformat 4 is replaced by the blank release, with the reason recorded (the
+   submitted file is never modified); ``timestamp.txt`` is checked and
+   rewritten clean (an unreadable one counts as handed in when it was staged);
 2. ``execute_and_score``: sanitise against the release, run the notebook in the
    sandboxed student kernel, collect answers, score them on the trusted side;
 3. ``save_grades``: nbgrader's Autograde replays the scored notebook and saves
    the grades, late penalty included.
 
 A stage raises only for a fault of the grader itself; anything wrong with a
-submission becomes a recorded reason and a fair score.
+submission becomes a recorded reason and a fair score. A grader fault on one
+submission is recorded as its reason, nothing is saved for it, the batch goes
+on, and ``grade`` exits 1 after printing the table.
 """
 from __future__ import annotations
 
 import argparse
+import errno
 import json
+import os
+import re
 import shutil
+import stat
 import sys
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, field
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
 
 import nbformat
 from nbgrader.api import Gradebook, MissingEntry
 from nbgrader.apps import NbGraderAPI
+from nbgrader.utils import parse_utc
 from tqdm import tqdm
 
 from . import ledger
@@ -72,11 +84,68 @@ def release_notebooks(course: Course, assignment: str) -> list[str]:
     return names
 
 
-def notebook_problem(path, max_bytes: int = MAX_NOTEBOOK_BYTES, max_cells: int = MAX_CELLS) -> str | None:
-    """Why a submitted notebook cannot be graded as it is, or None. Both caps come before parsing."""
-    if path.stat().st_size > max_bytes:
-        return f"the notebook is larger than {max_bytes} bytes"
-    raw = path.read_bytes()
+MAX_TIMESTAMP_BYTES = 256
+TIMESTAMP_FORMAT = "%Y-%m-%d %H:%M:%S.%f UTC"  # what nbgrader's submit writes
+# An LMS's "2026-12-01-12-00-00": nbgrader's parse_utc would take the last two
+# fields for a UTC offset, so it is rewritten first (read as UTC, like nbgrader's naive times).
+_HYPHENATED = re.compile(r"(\d{4})-(\d\d)-(\d\d)[-_T ](\d\d)-(\d\d)-(\d\d)(?:[.,-](\d{1,6}))?")
+# "... 12:00:00 +0100": parse_utc reads a spaced numeric offset as seconds (100 s), so it is joined on.
+_SPACED_OFFSET = re.compile(r"(.*\d)\s+([+-]\d\d:?\d\d)")
+_OPEN_FLAGS = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
+
+
+class Unreadable(Exception):
+    """A student-controlled file that the grader will not read (the message says why)."""
+
+
+def _open_dir(path: Path, dir_fd: int | None = None) -> int:
+    """A directory fd, never through a symbolic link."""
+    try:
+        return os.open(path, _OPEN_FLAGS | os.O_DIRECTORY, dir_fd=dir_fd)
+    except OSError as exc:
+        if exc.errno in (errno.ELOOP, errno.ENOTDIR):
+            raise Unreadable("is a symbolic link or not a folder") from None
+        raise Unreadable(f"could not be opened ({exc.strerror})") from None
+
+
+def read_student_file(dir_fd: int, name: str, max_bytes: int) -> bytes:
+    """At most ``max_bytes`` of a regular file in a student's folder.
+
+    The file is the student's: it may be a symbolic link (to /etc/shadow, to
+    another student's submission, to course/source), a FIFO that would block a
+    plain open, or /dev/zero. O_NOFOLLOW refuses the link, O_NONBLOCK lets a FIFO
+    open at once, and fstat on the open file (not the name) decides.
+    """
+    try:
+        fd = os.open(name, _OPEN_FLAGS, dir_fd=dir_fd)
+    except FileNotFoundError:
+        raise Unreadable("is missing") from None
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise Unreadable("is a symbolic link, which the grader does not follow") from None
+        raise Unreadable(f"could not be opened ({exc.strerror})") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise Unreadable("is not a regular file")
+        if info.st_size > max_bytes:
+            raise Unreadable(f"is larger than {max_bytes} bytes")
+        chunks, size = [], 0
+        while size <= max_bytes:
+            chunk = os.read(fd, min(1 << 20, max_bytes + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > max_bytes:  # it grew while being read
+            raise Unreadable(f"is larger than {max_bytes} bytes")
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
+def notebook_problem_in(raw: bytes, max_cells: int = MAX_CELLS) -> str | None:
+    """Why notebook bytes cannot be graded as they are, or None (the cell cap comes before parsing)."""
     if raw.count(b'"cell_type"') > max_cells:
         return f"the notebook has more than {max_cells} cells"
     try:
@@ -96,25 +165,107 @@ def notebook_problem(path, max_bytes: int = MAX_NOTEBOOK_BYTES, max_cells: int =
     return None
 
 
+EARLIEST, LATEST = datetime(2000, 1, 1), datetime(2100, 1, 1)
+
+
+def read_timestamp(raw: bytes) -> datetime:
+    """The submission time in ``timestamp.txt`` (naive UTC), or Unreadable.
+
+    Parsed by nbgrader's own ``parse_utc``, so the gradebook later reads the
+    same moment from the clean copy we write; hyphen-only LMS times and
+    spaced numeric offsets, which it misreads, are rewritten first. A time
+    before 2000 or from 2100 on is not a submission time; the grader's own
+    clock is not the judge (courses grade dated test batches, and a future
+    time only makes its own submission late).
+    """
+    try:
+        text = raw.decode("utf-8").strip()
+    except UnicodeDecodeError:
+        raise Unreadable("is not UTF-8 text") from None
+    if not text:
+        raise Unreadable("is empty")
+    match = _HYPHENATED.fullmatch(text)
+    if match:
+        y, mo, d, h, mi, sec, frac = match.groups()
+        text = f"{y}-{mo}-{d} {h}:{mi}:{sec}" + (f".{frac}" if frac else "")
+    match = _SPACED_OFFSET.fullmatch(text)
+    if match:
+        text = match[1] + match[2]
+    try:
+        moment = parse_utc(text)
+    except Exception:  # dateutil raises ParserError, OverflowError, TypeError...
+        raise Unreadable(f"does not hold a date ({text[:40]!r})") from None
+    if not EARLIEST <= moment < LATEST:
+        raise Unreadable(f"holds an impossible date ({moment:%Y-%m-%d %H:%M})")
+    return moment
+
+
+def stage_timestamp(sub: Submission, dir_fd: int, dst: Path, now: datetime) -> None:
+    """Write a clean ``timestamp.txt`` into the staged copy, or none if the student sent none.
+
+    An unreadable one is graded as handed in when the grader staged it (``now``):
+    the file's mtime and content are the student's to set, the grader's clock is
+    not; an on-time student whose file was damaged keeps the recorded reason to
+    show the instructor, who can fix the file and grade again.
+    """
+    try:
+        raw = read_student_file(dir_fd, "timestamp.txt", MAX_TIMESTAMP_BYTES)
+    except Unreadable as exc:
+        if str(exc) == "is missing":
+            return  # nbgrader's own rule: no timestamp, no lateness
+        moment, problem = now, str(exc)
+    else:
+        try:
+            moment, problem = read_timestamp(raw), None
+        except Unreadable as exc:
+            moment, problem = now, str(exc)
+    if problem:
+        sub.reason("*", f"timestamp.txt {problem}: graded as handed in when the grader copied it "
+                        f"({moment:%Y-%m-%d %H:%M} UTC)")
+    (dst / "timestamp.txt").write_text(f"{moment:{TIMESTAMP_FORMAT}}")
+
+
 def stage_files(sub: Submission) -> None:
-    """Copy the submission to grading/staged; an unusable notebook becomes the blank release."""
-    src = sub.course.submitted(sub.student, sub.assignment)
+    """Copy the submission to grading/staged; an unusable notebook becomes the blank release.
+
+    Every file is read through :func:`read_student_file` and the staged copy is
+    written from the bytes that were checked, so nothing is followed, blocks, or
+    changes between the check and the copy.
+    """
+    now = datetime.now(timezone.utc).replace(tzinfo=None)
     dst = sub.course.staged(sub.student, sub.assignment)
     shutil.rmtree(dst, ignore_errors=True)
     dst.mkdir(parents=True)
     expected = release_notebooks(sub.course, sub.assignment)
-    for extra in sorted(set(p.stem for p in src.glob("*.ipynb")) - set(expected)):
-        sub.reason(extra, f"extra notebook {extra}.ipynb was ignored")
-    for name in expected:
-        path = src / f"{name}.ipynb"
-        problem = "the notebook is missing" if not path.is_file() else notebook_problem(path, sub.max_bytes, sub.max_cells)
-        if problem:
-            sub.reason(name, f"{problem}: graded as the blank release")
+    try:
+        student_fd = _open_dir(sub.course.submitted(sub.student))
+        try:
+            dir_fd = _open_dir(Path(sub.assignment), dir_fd=student_fd)
+        finally:
+            os.close(student_fd)
+    except Unreadable as exc:
+        for name in expected:
+            sub.reason(name, f"the submission folder {exc}: graded as the blank release")
             shutil.copy(sub.course.release(sub.assignment) / f"{name}.ipynb", dst / f"{name}.ipynb")
-        else:
-            shutil.copy(path, dst / f"{name}.ipynb")
-    if (src / "timestamp.txt").is_file():
-        shutil.copy(src / "timestamp.txt", dst / "timestamp.txt")
+        return
+    try:
+        present = set(os.listdir(dir_fd))
+        for extra in sorted({n[:-6] for n in present if n.endswith(".ipynb")} - set(expected)):
+            sub.reason(extra, f"extra notebook {extra}.ipynb was ignored")
+        for name in expected:
+            try:
+                raw = read_student_file(dir_fd, f"{name}.ipynb", sub.max_bytes)
+                problem = notebook_problem_in(raw, sub.max_cells)
+            except Unreadable as exc:
+                problem = f"the notebook {exc}"
+            if problem:
+                sub.reason(name, f"{problem}: graded as the blank release")
+                shutil.copy(sub.course.release(sub.assignment) / f"{name}.ipynb", dst / f"{name}.ipynb")
+            else:
+                (dst / f"{name}.ipynb").write_bytes(raw)
+        stage_timestamp(sub, dir_fd, dst, now)
+    finally:
+        os.close(dir_fd)
 
 
 def _resources(sub: Submission, notebook: str, path) -> dict:
@@ -166,6 +317,9 @@ WRITER_STAGES = [save_grades]
 STAGES = WORKER_STAGES + WRITER_STAGES
 
 
+GRADER_FAILED = "the grader failed on this submission (no score was saved); see the log"
+
+
 def run_worker_stages(sub: Submission) -> str | None:
     """Run the parallel stages of one submission; return None, or the grader's own failure."""
     ledger.reset(sub.course, sub.assignment, sub.student)
@@ -174,27 +328,80 @@ def run_worker_stages(sub: Submission) -> str | None:
             stage(sub)
     except Exception:  # a grader fault for this one submission must not stop the batch
         detail = traceback.format_exc(limit=3)
-        sub.reason("*", "the grader failed on this submission; see the log")
+        sub.reason("*", GRADER_FAILED)
         return detail
     return None
+
+
+def _in_gradebook(sub: Submission) -> bool:
+    with Gradebook(sub.settings.db_url or sub.course.db_url) as gb:
+        try:
+            gb.find_submission(sub.assignment, sub.student)
+        except MissingEntry:
+            return False
+    return True
+
+
+def _forget(sub: Submission, existed: bool) -> None:
+    """After a failed save: no half-written grades. An entry from an earlier run (and its hand grades) stays."""
+    if existed:
+        return
+    with Gradebook(sub.settings.db_url or sub.course.db_url) as gb:
+        try:
+            gb.remove_submission(sub.assignment, sub.student)
+        except MissingEntry:
+            pass
+    shutil.rmtree(sub.course.autograded(sub.student, sub.assignment), ignore_errors=True)
+
+
+def run_writer_stages(sub: Submission) -> str | None:
+    """Save one submission's grades (this process only); return None, or the grader's own failure."""
+    try:
+        existed = _in_gradebook(sub)
+    except Exception:
+        sub.reason("*", GRADER_FAILED)
+        return traceback.format_exc(limit=3)
+    try:
+        for stage in WRITER_STAGES:
+            stage(sub)
+    except Exception:  # nbgrader's save step, the gradebook: still only this submission's failure
+        detail = traceback.format_exc(limit=3)
+        try:
+            _forget(sub, existed)
+        except Exception:
+            detail += "\nand its partial grades could not be removed:\n" + traceback.format_exc(limit=2)
+        sub.reason("*", GRADER_FAILED)
+        return detail
+    return None
+
+
+def _worker_died(sub: Submission, detail: str) -> str:
+    sub.reason("*", GRADER_FAILED)
+    return detail
 
 
 def grade_all(course: Course, assignment: str, names: list[str], settings: GradingSettings,
               jobs: int = 1, progress: bool = True, max_bytes: int = MAX_NOTEBOOK_BYTES,
               max_cells: int = MAX_CELLS) -> dict[str, str | None]:
-    """Grade ``names``; kernels in ``jobs`` parallel processes, gradebook writes here only."""
+    """Grade ``names``; kernels in ``jobs`` parallel processes, gradebook writes here only.
+
+    Returns each student's grader failure (None: graded). A failure is recorded
+    as that submission's reason and nothing is saved for it; the batch goes on.
+    """
     if settings.sandbox:
         check_available()
     subs = {name: Submission(course, assignment, name, settings, max_bytes, max_cells) for name in names}
     failures: dict[str, str | None] = {}
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
+
     def done(name, failure):
         # This process is the gradebook's only writer; it saves each submission as
-        # soon as its worker is done, while the other workers go on.
+        # soon as its worker is done, while the other workers go on. Nothing is
+        # saved for a submission its worker failed on: no zero the grader did not earn.
+        if failure is None:
+            failure = run_writer_stages(subs[name])
         failures[name] = failure
-        for stage in WRITER_STAGES:
-            stage(subs[name])
         bar.update(1)
         bar.set_postfix(failed=sum(v is not None for v in failures.values()))
 
@@ -202,10 +409,29 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
         for name, sub in subs.items():
             done(name, run_worker_stages(sub))
     else:
+        # A worker process that dies (killed, out of memory) breaks the whole pool and
+        # every future still in it. Those submissions are graded again, each in a pool
+        # of its own, so only the one that kills its worker again is a failure.
+        again = []
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = {pool.submit(run_worker_stages, sub): name for name, sub in subs.items()}
             for future in as_completed(futures):
-                done(futures[future], future.result())
+                name = futures[future]
+                try:
+                    failure = future.result()
+                except BrokenProcessPool:
+                    again.append(name)
+                    continue
+                except Exception:
+                    failure = _worker_died(subs[name], traceback.format_exc(limit=3))
+                done(name, failure)
+        for name in sorted(again, key=names.index):
+            with ProcessPoolExecutor(max_workers=1) as pool:
+                try:
+                    failure = pool.submit(run_worker_stages, subs[name]).result()
+                except Exception:
+                    failure = _worker_died(subs[name], "its grading process died:\n" + traceback.format_exc(limit=3))
+            done(name, failure)
     bar.close()
     return failures
 
@@ -235,6 +461,8 @@ def result_of(course: Course, assignment: str, student: str, db_url: str | None 
 
 def summarise(course: Course, assignment: str, student: str, result: StudentResult) -> str:
     """The short reason shown in the table."""
+    if GRADER_FAILED in result.reasons:  # the grader's own failure leads: the score is not a grade
+        result.reasons.insert(0, result.reasons.pop(result.reasons.index(GRADER_FAILED)))
     if result.reasons:
         return result.reasons[0] + (f" (+{len(result.reasons) - 1} more)" if len(result.reasons) > 1 else "")
     data = ledger.read(course, assignment, student)
@@ -244,16 +472,23 @@ def summarise(course: Course, assignment: str, student: str, result: StudentResu
 
 
 def print_table(course: Course, assignment: str, names: list[str], *, sandboxed: bool,
-                db_url: str | None = None, out=sys.stdout) -> None:
+                db_url: str | None = None, out=None) -> None:
+    out = out or sys.stdout  # looked up now, not at import (a redirected stdout is honoured)
     title = f"{assignment}: autograded scores" + (" (sandboxed)" if sandboxed else "  [UNSANDBOXED]")
     print(title, file=out)
     rows = []
     for name in names:
-        result = result_of(course, assignment, name, db_url)
-        reason = summarise(course, assignment, name, result)
+        try:
+            result = result_of(course, assignment, name, db_url)
+            reason = summarise(course, assignment, name, result)
+        except Exception as exc:  # one unreadable record must not hide the others' rows
+            rows.append((name, "-", f"its result could not be read ({type(exc).__name__})"))
+            continue
         if result.manual_pending:
             reason += f"; {result.manual_pending} written answer(s) to grade by hand"
-        rows.append((name, f"{result.auto_score:g}/{result.auto_max:g}", reason))
+        score = "-" if GRADER_FAILED in result.reasons and not result.auto_max else \
+            f"{result.auto_score:g}/{result.auto_max:g}"
+        rows.append((name, score, reason))
     width = max([len(r[0]) for r in rows] + [7])
     print(f"{'student':<{width}}  {'score':>7}  reason", file=out)
     for name, score, reason in rows:
@@ -272,6 +507,7 @@ def run(args: argparse.Namespace) -> None:
     names = args.student or students(course, args.assignment)
     if not names:
         raise GradingError(f"no submissions of {args.assignment} under {course.submitted()}")
+    crashed = None
     try:
         failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs,
                              progress=not args.quiet, max_bytes=args.max_notebook_bytes,
@@ -279,10 +515,19 @@ def run(args: argparse.Namespace) -> None:
     except SandboxUnavailable as exc:
         print(f"grade: {exc}", file=sys.stderr)
         raise SystemExit(2)
+    except Exception:  # grade_all handles each submission's faults; this is a last resort
+        failures, crashed = {}, traceback.format_exc()
+        print(f"grade: the batch stopped:\n{crashed}", file=sys.stderr)
     for name, detail in failures.items():
         if detail:
             print(f"grader failure for {name}:\n{detail}", file=sys.stderr)
+    # Always printed: it is how the instructor learns who was graded and why not.
     print_table(course, args.assignment, names, sandboxed=settings.sandbox, db_url=args.db)
+    failed = sorted(name for name, detail in failures.items() if detail)
+    if failed or crashed:
+        # A student's fault is a reason and a fair score; this is the grader's own.
+        print(f"grade: the grader failed on {len(failed)} submission(s): {', '.join(failed)}", file=sys.stderr)
+        raise SystemExit(1)
 
 
 def add_parser(sub):

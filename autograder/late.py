@@ -3,7 +3,11 @@
 A notebook handed in after the assignment's due date loses ``percent_per_day``
 of its score for every started day late, down to zero. The due date lives in
 ``exercises/<assignment>/assignment.json`` and is stored in the gradebook by
-``release``; the submission time is nbgrader's ``timestamp.txt``.
+``release``; the submission time is nbgrader's ``timestamp.txt``, as
+``grade.stage_files`` checked and rewrote it: one that cannot be read counts
+as handed in when the grader staged it (its content and mtime are the
+student's to set, the grader's clock is not), with the reason recorded; a
+submission without one is never late (nbgrader's own rule).
 """
 from __future__ import annotations
 

@@ -11,6 +11,7 @@ from nbconvert.preprocessors import ClearMetadataPreprocessor
 from nbgrader import preprocessors as nbp
 from traitlets.config import Config
 
+from .formgrader_safety import NeutraliseActiveContent
 from .kernel import StudentExecute
 from .late import PerDayPenalty
 from .paths import Course
@@ -65,9 +66,11 @@ SANITIZE_STAGES = [
 # Autograde: run in the student venv and collect answers, then decide every
 # test cell's points on the trusted side, then let nbgrader save them.
 EXECUTE_STAGES = [StudentExecute, TrustedScoring]
+# Last, once the grades are saved: make what formgrader will show inert (its formgrade
+# template renders markdown without clean_html; see autograder/formgrader_safety.py).
 SAVE_STAGES = [
     nbp.IgnorePattern, ClearMetadataPreprocessor, nbp.LimitOutput, nbp.SaveAutoGrades,
-    nbp.AssignLatePenalties, nbp.CheckCellMetadata,
+    nbp.AssignLatePenalties, nbp.CheckCellMetadata, NeutraliseActiveContent,
 ]
 # One process per submission (formgrader's "autograde" button uses this list).
 AUTOGRADE_STAGES = EXECUTE_STAGES + SAVE_STAGES
@@ -99,7 +102,8 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.StudentExecute.cpu_seconds = settings.cpu_seconds
     c.StudentExecute.file_bytes = settings.file_bytes
     c.StudentExecute.max_output_bytes = settings.max_output_bytes
-    for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease", "ReplayExecuted"):
+    for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease", "ReplayExecuted",
+                 "NeutraliseActiveContent"):
         c[name].course_root = str(course.root)
     return c
 

@@ -15,6 +15,7 @@ from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
 from traitlets import Unicode
 
 from . import ledger
+from .formgrader_safety import safe_attachments
 from .paths import Course
 
 
@@ -35,12 +36,25 @@ def _grade_id(cell):
     return cell.metadata.get("nbgrader", {}).get("grade_id")
 
 
-def _scratch(cell):
+def _keep_attachments(cell, theirs, reasons, where):
+    """Give ``cell`` the student's pasted images (``theirs``), PNG/JPEG/GIF within the size cap."""
+    cell.pop("attachments", None)
+    if cell.cell_type not in ("markdown", "raw") or not theirs.get("attachments"):
+        return
+    kept, dropped = safe_attachments(theirs["attachments"])
+    reasons.extend(f"cell {where}: {reason}" for reason in dropped)
+    if kept:
+        cell.attachments = kept
+
+
+def _scratch(cell, reasons=None, where="a scratch cell"):
     """A student's own cell: kept, but it carries no nbgrader identity."""
+    theirs = cell
     cell = nbformat.from_dict(cell)
     cell.metadata.pop("nbgrader", None)
     if "id" in cell:
         cell.id = uuid.uuid4().hex[:8]  # a copy of a release cell must not share its id
+    _keep_attachments(cell, theirs, [] if reasons is None else reasons, where)
     return cell
 
 
@@ -53,7 +67,8 @@ def rebuild(template, submitted):
     Each template cell is an anchor. A student's cell without a known grade id
     (their own scratch cell) stays just before the next anchor it preceded.
     Locked and test cells, their nbgrader metadata and the kernelspec always
-    come from the template; only solution cells keep the student's source.
+    come from the template; only solution cells keep the student's source (and,
+    for markdown, their pasted images: see :func:`safe_attachments`).
     """
     reasons = []
     anchors = {_grade_id(c): c for c in template.cells}
@@ -67,9 +82,9 @@ def rebuild(template, submitted):
             before[gid], pending = pending, []
         elif gid in anchors:
             reasons.append(f"cell {gid} appeared more than once: the copy was kept as an ungraded cell")
-            pending.append(_scratch(cell))
+            pending.append(_scratch(cell, reasons))
         else:
-            pending.append(_scratch(cell))
+            pending.append(_scratch(cell, reasons))
     order = [gid for gid in (_grade_id(c) for c in template.cells) if gid in first]
     if [gid for gid in first] != order:
         reasons.append("cells were reordered: the release's order was restored")
@@ -91,6 +106,9 @@ def rebuild(template, submitted):
         if meta.get("solution") and mine is not None and mine.cell_type == tcell.cell_type:
             cell = nbformat.from_dict(tcell)
             cell.source = mine.source
+            # A pasted image lives in the cell's attachments, not its source: without
+            # them the answer loses its figure and nbconvert cannot render the cell.
+            _keep_attachments(cell, mine, reasons, gid)
             cells.append(cell)
             continue
         if meta.get("solution"):
