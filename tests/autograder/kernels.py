@@ -12,9 +12,9 @@ from autograder.sandbox import KernelBox, Limits
 
 
 class Kernel:
-    def __init__(self, root: Path, *, sandboxed=True, limits=Limits(), cap_drop=True):
+    def __init__(self, root: Path, *, sandboxed=True, limits=Limits(), cap_drop=True, seccomp=True):
         self.box = KernelBox(root / uuid.uuid4().hex[:10], root / f"answers-{uuid.uuid4().hex[:6]}",
-                             STUDENT_PYTHON, limits, cap_drop=cap_drop)
+                             STUDENT_PYTHON, limits, cap_drop=cap_drop, seccomp=seccomp)
         self.sandboxed = sandboxed
         self.loop = asyncio.new_event_loop()
 
@@ -46,7 +46,36 @@ class Kernel:
         self._run(self.kc.execute_interactive(code, output_hook=hook, timeout=timeout))
         return "".join(chunks)
 
+    def host_pids(self) -> list[int]:
+        """Host pids of every process in the kernel's pids cgroup (bwrap included)."""
+        try:
+            return [int(p) for p in (self.box._cgroup("pids") / "cgroup.procs").read_text().split()]
+        except OSError:
+            return []
+
+    def python_pids(self) -> list[int]:
+        """Host pids of the kernel's Python processes (not bwrap's)."""
+        pids = []
+        for pid in self.host_pids():
+            try:
+                if Path(f"/proc/{pid}/comm").read_text().startswith("python"):
+                    pids.append(pid)
+            except OSError:
+                pass
+        return pids
+
+    def kernel_pid(self) -> int:
+        """Host pid of the ipykernel process itself."""
+        if not self.sandboxed:
+            return self.km.provisioner.process.pid
+        for pid in self.python_pids():
+            if b"ipykernel_launcher" in Path(f"/proc/{pid}/cmdline").read_bytes():
+                return pid
+        raise LookupError("the kernel's Python process is not in its cgroup")
+
     def stop(self):
+        if self.loop.is_closed():
+            return  # stopped already
         with contextlib.suppress(Exception):
             self.kc.stop_channels()
         with contextlib.suppress(Exception):

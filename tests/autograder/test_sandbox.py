@@ -174,24 +174,39 @@ except ImportError as exc:
 REMOUNT = """
 import ctypes, os
 libc = ctypes.CDLL(None, use_errno=True)
-MS_REMOUNT, MS_BIND = 32, 4096
+MS_RDONLY, MS_REMOUNT, MS_BIND, MS_REC, MS_PRIVATE = 1, 32, 4096, 16384, 1 << 18
 target = {target!r}.encode()
+if {own_read_only_bind}:
+    # Outside: a read-only bind of our own, in a private mount namespace of this child only.
+    assert libc.unshare(0x00020000) == 0 and libc.mount(None, b"/", None, MS_REC | MS_PRIVATE, None) == 0
+    assert libc.mount(target, target, None, MS_BIND, None) == 0
+    assert libc.mount(None, target, None, MS_REMOUNT | MS_BIND | MS_RDONLY, None) == 0
 rc = libc.mount(None, target, None, MS_REMOUNT | MS_BIND, None)
 print("REMOUNTED" if rc == 0 else "DENIED errno=%d" % ctypes.get_errno())
 """
 
 
+def remount_probe(target, own_read_only_bind):
+    code = REMOUNT.format(target=str(target), own_read_only_bind=own_read_only_bind)
+    return f"import subprocess, sys\nprint(subprocess.run([sys.executable, '-c', {code!r}], capture_output=True, text=True))"
+
+
 def test_remounting_a_read_only_bind_fails(tmp_path):
-    # Without --cap-drop ALL, root inside bwrap keeps its capabilities and the remount works.
+    # Three layers each stop it: the kernel's user namespace does not own its mount namespace
+    # (bwrap nests one more for devpts), capabilities are dropped, and seccomp refuses mount.
     from autograder.paths import STUDENT_PYTHON
 
-    code = REMOUNT.format(target=str(STUDENT_PYTHON.parent.parent))
-    with kernel(tmp_path, sandboxed=True, cap_drop=False) as weak:
-        assert "REMOUNTED" in weak.run(code)
-    with kernel(tmp_path, sandboxed=True) as strong:
-        out = strong.run(code)
-        assert "DENIED" in out
-        assert "CapEff:\t0000000000000000" in strong.run("print(open('/proc/self/status').read())")
+    venv = STUDENT_PYTHON.parent.parent
+    with kernel(tmp_path, sandboxed=False) as outside:
+        assert "REMOUNTED" in outside.run(remount_probe(venv, True))  # root outside, on its own ro bind
+    with kernel(tmp_path, sandboxed=True, cap_drop=False, seccomp=False) as weak:
+        assert "CapEff:\\t000001ffffffffff" in weak.run("print(repr(open('/proc/self/status').read()))")
+        assert "DENIED errno=1" in weak.run(remount_probe(venv, False))
+    with kernel(tmp_path, sandboxed=True, seccomp=False) as caps_dropped:
+        assert "DENIED errno=1" in caps_dropped.run(remount_probe(venv, False))
+        assert "CapEff:\\t0000000000000000" in caps_dropped.run("print(repr(open('/proc/self/status').read()))")
+    with kernel(tmp_path, sandboxed=True, cap_drop=False) as filtered:
+        assert "DENIED errno=1" in filtered.run(remount_probe(venv, False))
 
 
 def test_signalling_host_processes_fails(tmp_path):
@@ -241,3 +256,258 @@ except OSError as exc:
 """
     assert "CONNECTED" in outside.run(zmq_probe)
     assert "REFUSED" in inside.run(zmq_probe)
+
+
+# -- uid 0, /proc/sys, host name ------------------------------------------------
+PROC_SYS_WRITABLE = """
+import os
+opened = []
+for top, dirs, files in os.walk("/proc/sys"):
+    for name in files:
+        path = os.path.join(top, name)
+        try:
+            os.close(os.open(path, os.O_WRONLY))  # opened only: nothing is ever written
+            opened.append(path)
+        except OSError:
+            pass
+print("WRITABLE", len(opened), opened[:5])
+"""
+
+DROP_CACHES = """
+import os
+try:
+    os.close(os.open("/proc/sys/vm/drop_caches", os.O_WRONLY))  # opened only, never written
+    print("OPENS FOR WRITING")
+except OSError as exc:
+    print("DENIED", type(exc).__name__)
+"""
+
+
+def test_no_proc_sys_file_opens_for_writing_inside(kernels):
+    outside, inside = ok_inside_and_outside(kernels, DROP_CACHES)
+    assert "OPENS FOR WRITING" in outside  # root outside: a sysctl opens for writing
+    assert "DENIED" in inside
+    assert "WRITABLE 0 []" in kernels[1].run(PROC_SYS_WRITABLE)
+
+
+UID = """
+import os
+status = [line.split()[1:] for line in open("/proc/self/status") if line.startswith("Uid:")][0]
+print("UID", os.getuid(), "ALL", status, "PID", os.getpid())
+"""
+
+
+def maps_host_root(pid: int) -> bool:
+    """Whether the process's uid map, read from the host's user namespace, maps host uid 0."""
+    lines = Path(f"/proc/{pid}/uid_map").read_text().splitlines()
+    return any(int(lower) <= 0 < int(lower) + int(count) for _, lower, count in (line.split() for line in lines))
+
+
+def test_kernel_never_runs_as_uid_0(kernels):
+    outside, inside = kernels
+    assert "UID 0 ALL ['0', '0', '0', '0']" in outside.run(UID)  # the probe does see root
+    assert maps_host_root(outside.kernel_pid())
+    uid = inside.box.uid
+    assert uid >= inside.box.limits.uid_base
+    assert f"UID {uid} ALL {[str(uid)] * 4}" in inside.run(UID)
+    # Read from inside, the map is relative to bwrap's own (unprivileged) parent namespace;
+    # read from the host it must not reach uid 0.
+    assert not maps_host_root(inside.kernel_pid())
+    assert Path(f"/proc/{inside.kernel_pid()}").stat().st_uid == uid
+
+
+SETHOSTNAME = """
+import ctypes, subprocess, sys
+child = '''
+import ctypes, os, socket
+libc = ctypes.CDLL(None, use_errno=True)
+if {own_uts}:
+    assert libc.unshare(0x04000000) == 0, os.strerror(ctypes.get_errno())  # CLONE_NEWUTS: host name untouched
+try:
+    socket.sethostname("cvc-probe")
+    print("RENAMED", socket.gethostname())
+except OSError as exc:
+    print("DENIED", exc.errno)
+'''
+print(subprocess.run([sys.executable, "-c", child], capture_output=True, text=True).stdout)
+"""
+
+
+def test_sethostname_fails_inside(kernels):
+    outside, inside = kernels
+    assert "RENAMED cvc-probe" in outside.run(SETHOSTNAME.format(own_uts=True))
+    assert "DENIED 1" in inside.run(SETHOSTNAME.format(own_uts=False))
+
+
+# -- seccomp ----------------------------------------------------------------------
+def syscall_probe(calls):
+    """Code that runs each (label, nr, args) in a fresh child and prints "label result errno"."""
+    return f"""
+import subprocess, sys
+child = '''
+import ctypes, errno
+libc = ctypes.CDLL(None, use_errno=True)
+for label, nr, args in {calls!r}:
+    rc = libc.syscall(nr, *args)
+    print(label, rc, errno.errorcode.get(ctypes.get_errno(), "?") if rc < 0 else "OK")
+'''
+print(subprocess.run([sys.executable, "-c", child], capture_output=True, text=True).stdout)
+"""
+
+
+def harmless_calls():
+    """Calls that fail early (or do nothing) when they reach the kernel, each with a distinct answer."""
+    from autograder.sandbox import syscall_numbers
+
+    nr = syscall_numbers()
+    return {  # label: (nr, args, what an unfiltered root process gets)
+        "mount": (nr["mount"], [b"none", b"/nonexistent-cvc", b"tmpfs", 0, None], "ENOENT"),
+        "unshare": (nr["unshare"], [0], "OK"),
+        "unshare_user": (nr["unshare"], [0x10000000], "OK"),
+        "ptrace": (nr["ptrace"], [16, 999_999_999, 0, 0], "ESRCH"),  # PTRACE_ATTACH to no process
+        "keyctl": (nr["keyctl"], [9999, 0, 0, 0], "EOPNOTSUPP"),
+        "bpf": (nr["bpf"], [9999, None, 0], "EINVAL"),
+        "perf_event_open": (nr["perf_event_open"], [None, 0, -1, -1, 0], "EFAULT"),
+        "clone_newuser": (nr["clone"], [0x10000000 | 0x200, 0, 0, 0, 0], "EINVAL"),  # with CLONE_FS: invalid
+        "clone3": (nr["clone3"], [None, 0], "EINVAL"),
+    }
+
+
+def test_seccomp_blocks_what_a_notebook_never_needs(kernels):
+    import errno
+
+    calls = harmless_calls()
+    probe = syscall_probe([(label, number, args) for label, (number, args, _) in calls.items()])
+    outside, inside = ok_inside_and_outside(kernels, probe)
+    for label, (_, _, expected) in calls.items():
+        got = errno.errorcode.get(errno.EOPNOTSUPP) if expected == "EOPNOTSUPP" else expected
+        assert any(line.startswith(f"{label} ") and line.endswith(f" {got}") for line in outside.splitlines()), \
+            (label, outside)
+        want = "ENOSYS" if label == "clone3" else "EPERM"
+        assert f"{label} -1 {want}" in inside, (label, inside)
+    assert "Seccomp:\t2" in kernels[1].run("print(open('/proc/self/status').read())")
+
+
+def test_every_blocked_syscall_gets_eperm_inside(kernels):
+    # Inside only: with zero arguments some of these would do something to the host as root.
+    from autograder.sandbox import BLOCKED_SYSCALLS, syscall_numbers
+
+    numbers = syscall_numbers()
+    blocked = [(name, numbers[name], [0, 0, 0, 0, 0]) for name in BLOCKED_SYSCALLS if name in numbers]
+    inside = kernels[1].run(syscall_probe(blocked))
+    for name, _, _ in blocked:
+        assert f"{name} -1 EPERM" in inside, (name, inside)
+
+
+def run_filter(program: bytes, nr: int, arch: int, arg0: int = 0) -> int:
+    """A classic-BPF interpreter for the few instructions the filter uses: the action it returns."""
+    import struct
+
+    data = struct.pack("=iIQ6Q", nr, arch, 0, arg0, 0, 0, 0, 0, 0)
+    insns = [struct.unpack("=HBBI", program[i:i + 8]) for i in range(0, len(program), 8)]
+    pc, acc = 0, 0
+    while True:
+        code, jt, jf, k = insns[pc]
+        if code == 0x20:
+            acc = struct.unpack_from("=I", data, k)[0]
+        elif code == 0x06:
+            return k
+        else:
+            taken = {0x15: acc == k, 0x35: acc >= k, 0x45: bool(acc & k)}[code]
+            pc += jt if taken else jf
+        pc += 1
+
+
+@pytest.mark.parametrize("machine", ["x86_64", "aarch64"])
+def test_the_filter_checks_the_architecture_and_clone_flags(machine):
+    from autograder.sandbox import ARCHES, RET_ALLOW, RET_ERRNO, RET_KILL_PROCESS, seccomp_program, syscall_numbers
+
+    program, numbers, arch = seccomp_program(machine), syscall_numbers(machine), ARCHES[machine][0]
+    eperm, enosys = RET_ERRNO | 1, RET_ERRNO | 38
+    assert run_filter(program, numbers["mount"], arch) == eperm
+    assert run_filter(program, numbers["ptrace"], arch) == eperm
+    assert run_filter(program, 63 if machine == "x86_64" else 160, arch) == RET_ALLOW  # uname
+    assert run_filter(program, numbers["clone3"], arch) == enosys
+    assert run_filter(program, numbers["clone"], arch, 0x003D0F00) == RET_ALLOW  # what pthread_create asks
+    assert run_filter(program, numbers["clone"], arch, 0x10000000 | 17) == eperm  # CLONE_NEWUSER
+    assert run_filter(program, numbers["clone"], arch, 0x20000000 | 17) == eperm  # CLONE_NEWPID
+    assert run_filter(program, numbers["mount"], 0x40000003) == RET_KILL_PROCESS  # i386 calls: another table
+    if machine == "x86_64":
+        assert run_filter(program, 0x40000000 | numbers["mount"], arch) == eperm  # the x32 ABI
+
+
+def test_no_filter_without_a_syscall_table():
+    from autograder.sandbox import SandboxUnavailable, seccomp_program
+
+    with pytest.raises(SandboxUnavailable, match="no seccomp syscall table for the 'riscv64'"):
+        seccomp_program("riscv64")
+
+
+# -- CPU share ----------------------------------------------------------------------
+BUSY_CHILD = """
+import subprocess, sys
+busy = subprocess.Popen([sys.executable, "-c", "import time\\nwhile True: pass  # cvc-busy-{tag}"],
+                        start_new_session=True)
+print("STARTED", busy.pid)
+"""
+
+
+def test_a_setsid_child_stays_in_the_kernels_cpu_group(kernels):
+    from autograder.sandbox import CGROUP_ROOT
+
+    inside = kernels[1]
+    cpu = inside.box._cgroup("cpu")
+    assert (CGROUP_ROOT / "cpu" / "cgroup.procs").exists(), "this machine has no cgroup v1 cpu controller"
+    period = int((cpu / "cpu.cfs_period_us").read_text())
+    assert int((cpu / "cpu.cfs_quota_us").read_text()) == period  # at most one CPU
+    assert int((cpu / "cpu.shares").read_text()) == 1024
+    tag = uuid.uuid4().hex[:8]
+    assert "STARTED" in inside.run(BUSY_CHILD.format(tag=tag))
+    try:
+        busy = [pid for pid in inside.host_pids() if f"cvc-busy-{tag}".encode() in Path(f"/proc/{pid}/cmdline").read_bytes()]
+        assert len(busy) == 1
+        for group in inside.box.cgroups():
+            assert str(busy[0]) in (group / "cgroup.procs").read_text().split(), group
+        assert f":cpu:/{inside.box.ident}" in Path(f"/proc/{busy[0]}/cgroup").read_text()
+    finally:
+        inside.run("busy.kill()\nbusy.wait()")
+
+
+# -- the answers tmpfs --------------------------------------------------------------
+FILL = """
+import errno, os, shutil
+folder = {folder!r}
+os.makedirs(folder, exist_ok=True)
+def outcome(action):
+    try:
+        action()
+        return "OK"
+    except OSError as exc:
+        return errno.errorcode[exc.errno]
+def big():
+    for i in range(2):
+        with open(os.path.join(folder, f"big{{i}}"), "wb") as f:
+            for _ in range({mib_per_file}):
+                f.write(b"x" * 2**20)
+def many():
+    for i in range({files}):
+        open(os.path.join(folder, f"f{{i}}"), "w").close()
+print("BYTES", outcome(big))
+for name in os.listdir(folder):
+    os.remove(os.path.join(folder, name))
+print("INODES", outcome(many))
+for name in os.listdir(folder):
+    os.remove(os.path.join(folder, name))
+"""
+
+
+def test_the_answers_folder_is_capped(kernels, tmp_path):
+    outside, inside = kernels
+    limits = inside.box.limits
+    mib_per_file = limits.answers_bytes // 2**20 // 2 + 8  # two files together exceed the cap
+    files = limits.answers_inodes + 10
+    host = outside.run(FILL.format(folder=str(tmp_path / "plain"), mib_per_file=mib_per_file, files=files))
+    assert "BYTES OK" in host and "INODES OK" in host  # on the host disk the same writes succeed
+    capped = inside.run(FILL.format(folder=str(inside.box.answers), mib_per_file=mib_per_file, files=files))
+    assert "BYTES ENOSPC" in capped
+    assert "INODES ENOSPC" in capped
