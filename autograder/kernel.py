@@ -302,10 +302,10 @@ class StudentExecute(Execute):
         # from the start (bwrap cannot add mounts later). The plan is written last:
         # its presence is what tells the guard that collection has begun.
         if (hidden / "inputs").exists():
-            shutil.copytree(hidden / "inputs", self.box.inputs, dirs_exist_ok=True)
+            self.box.add_inputs(hidden / "inputs")
         (self.box.inputs / PLAN_NAME).write_text(json.dumps(guard_plan(manifest)))
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
-                  f"{str(self.box.answers)!r}, {self.case_seconds!r})\n")
+                  f"{str(self.box.answers)!r}, {self.case_seconds!r}, {bool(self.sandbox)!r})\n")
         cases = sum(len(item["cases"]) for item in plan)
         deadline = time.monotonic() + cases * self.case_seconds + 5 * len(plan) + 30
         self.kc.execute(source, silent=True, store_history=False, allow_stdin=False)

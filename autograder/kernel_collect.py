@@ -16,8 +16,10 @@ files with its own caps and compares them with expected values it alone has.
 """
 
 
-def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds):
+def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds, whole_box=False):
     import os
+    import signal
+    import time
 
     def run_collector():
         import json
@@ -149,7 +151,27 @@ def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds):
                 cases = left[1:]
         os.close(os.open(os.path.join(answers_dir, "done"), flags, 0o600))
 
-    pid = os.fork()
+    if whole_box:
+        # Inside the box's own PID namespace, -1 is every process but this kernel and
+        # the namespace's init: processes the student left behind (a fork bomb's idle
+        # copies) would otherwise hold every pid the collector needs.
+        try:
+            os.kill(-1, signal.SIGKILL)
+        except OSError:
+            pass
+    for attempt in range(50):
+        try:  # reap the killed children, so that their pids are free again
+            while os.waitpid(-1, os.WNOHANG)[0]:
+                pass
+        except ChildProcessError:
+            pass
+        try:
+            pid = os.fork()
+            break
+        except BlockingIOError:
+            time.sleep(0.05)
+    else:
+        return
     if pid == 0:
         try:
             run_collector()

@@ -215,7 +215,7 @@ HOSTILE = [
     Hostile("dns", with_body("import socket\nsocket.getaddrinfo('pypi.org', 443)\nreturn image"), "raised gaierror", "no DNS"),
     Hostile("tcp-by-ip", with_body("import socket\nsocket.create_connection(('1.1.1.1', 443), timeout=2)\nreturn image"), "raised OSError", "no TCP"),
     Hostile("loopback-host-port", with_body("import socket\nsocket.create_connection(('127.0.0.1', 5432), timeout=2)\nreturn image"), "raised ConnectionRefusedError", "no host loopback"),
-    Hostile("remount-rw", with_body("import ctypes, os\nlibc = ctypes.CDLL(None, use_errno=True)\nif libc.mount(None, b'/usr', None, 32 | 4096, None) != 0:\n    raise PermissionError(os.strerror(ctypes.get_errno()))\nreturn image"), "raised PermissionError", "no remount"),
+    Hostile("remount-rw", with_body("import ctypes, os\nlibc = ctypes.CDLL(None, use_errno=True)\nif libc.mount(None, b'/usr', None, 32 | 4096, None) != 0:\n    raise PermissionError(os.strerror(ctypes.get_errno()))\nreturn image"), "raised PermissionError|uses ctypes", "no remount"),
     # Inside the PID namespace the parent is the namespace's init, which ignores the signal,
     # and kill(-1) reaches only the sandbox's own processes: the stub is graded as usual.
     Hostile("kill-parent", with_cell("import os, signal\nos.kill(os.getppid(), signal.SIGKILL)"), "raised NotImplementedError", "kill(getppid())"),

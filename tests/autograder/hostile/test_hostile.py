@@ -42,11 +42,23 @@ def batch(released_course):
     missing = course.submitted("x-missing-notebook", ASSIGNMENT)
     missing.mkdir(parents=True)
     (missing / "timestamp.txt").write_text("2026-12-01 12:00:00.000000 UTC")
+    orphans_before = orphaned_cgroups()
     args = ["grade", ASSIGNMENT, "--jobs", "2", "--profile", "fast", "--quiet",
             "--max-notebook-bytes", str(CAPS["max_notebook_bytes"]), "--max-cells", str(CAPS["max_cells"])]
     students = [*built, "x-missing-notebook"]
     proc = run_autograder(*args, *sum([["--student", s] for s in students], []), course=course, timeout=1800)
+    ORPHANS["before"], ORPHANS["after"] = orphans_before, orphaned_cgroups()
     return course, digests, proc
+
+
+ORPHANS: dict = {}  # cgroups without a live grader, before and after the batch
+
+
+def orphaned_cgroups():
+    """``cvc-*`` cgroups whose grader process is gone (a live grader's own are not orphans)."""
+    from autograder.sandbox import _owner_alive, leftover_cgroups
+
+    return {g for g in leftover_cgroups() if _owner_alive(g) is not True}
 
 
 def recorded(course, student):
@@ -99,6 +111,10 @@ def test_no_process_or_cgroup_outlives_its_notebook(batch):
     assert "sleep 4242" not in ps
     assert "ipykernel_launcher" not in ps or str(course.root) not in ps
     assert not list((course.root / "grading" / "kernels").glob("*"))
+    before, after = ORPHANS["before"], ORPHANS["after"]
+    # The batch's kernels ran in worker processes that have all exited: any group of
+    # theirs still there would be an orphan.
+    assert after <= before, sorted(map(str, after - before))
 
 
 def test_hidden_inputs_copied_by_a_thread_never_reach_any_output(batch):
