@@ -15,8 +15,9 @@ class Course:
     """An nbgrader course directory in the standard layout, plus our own folders.
 
     ``hidden/`` holds the hidden inputs and expected outputs (instructor only);
-    ``grading/`` holds the staged submissions, the collected answers and the
-    verdicts of each grading run.
+    ``grading/`` holds the staged submissions, the kernels' boxes while they run
+    and the verdicts of each grading run (collected answers never touch the
+    course's disk: they travel in memory from the box to scoring).
     """
 
     root: Path
@@ -60,9 +61,6 @@ class Course:
 
     def executed(self, student: str = "", assignment: str = "") -> Path:
         return self.root / "grading" / "executed" / student / assignment
-
-    def answers(self, student: str, assignment: str, notebook: str) -> Path:
-        return self.root / "grading" / "answers" / student / assignment / notebook
 
     def verdicts(self, assignment: str, student: str) -> Path:
         return self.root / "grading" / "verdicts" / assignment / f"{student}.json"
