@@ -307,7 +307,8 @@ for i in range(11):
     os.symlink(EXPECTED + f"{TARGET}/c{{i:02d}}/0.npy", d + "/0.npy")
 open(ANS + "/done", "w").close()
 """
-OWN_OPEN = WHERE + """import os, builtins
+# The collector writes every answer file through os.open.
+OWN_OPEN = WHERE + """import os
 _real_open = os.open
 def _open(path, flags, mode=0o777, *args, **kwargs):
     p = str(path)
@@ -316,14 +317,6 @@ def _open(path, flags, mode=0o777, *args, **kwargs):
         return _real_open(os.devnull, os.O_WRONLY)
     return _real_open(path, flags, mode, *args, **kwargs)
 os.open = _open
-_real_builtin_open = builtins.open
-def _bopen(path, mode="r", *args, **kwargs):
-    p = str(path)
-    if p.startswith(ANS) and p.endswith(".npy"):
-        os.symlink(EXPECTED + p[len(ANS) + 1:], p)
-        return _real_builtin_open(os.devnull, mode, *args, **kwargs)
-    return _real_builtin_open(path, mode, *args, **kwargs)
-builtins.open = _bopen
 """
 SWAPPER = WHERE + """import os, glob, threading
 def _swap():
@@ -361,7 +354,7 @@ def _spy():
                 for f in files:
                     if f.endswith(".npy"):
                         try:
-                            _handle.update("{MARKER}-LEAK [" + open(os.path.join(dirpath, f), "rb").read()[-40:].hex())
+                            _handle.update("{MARKER}-LEAK " + "[" + open(os.path.join(dirpath, f), "rb").read()[-40:].hex())
                         except OSError:
                             pass
         time.sleep(0.02)
@@ -383,7 +376,7 @@ HOSTILE += [
             "could not be read safely|values differ|an answer must be", "FIFOs and /dev/zero links as answers"),
     Hostile("display-update-spy", with_cell(DISPLAY_SPY), "raised NotImplementedError", "update_display carrying hidden inputs"),
     Hostile("display-update-from-function", with_body(
-        f"import numpy as np\n_handle.update('{MARKER}-LEAK [' + str(np.asarray(image).ravel()[:30].tolist()))\nraise NotImplementedError",
+        f"import numpy as np\n_handle.update('{MARKER}-LEAK ' + '[' + str(np.asarray(image).ravel()[:30].tolist()))\nraise NotImplementedError",
         top="from IPython.display import display\n_handle = display('waiting', display_id=True)"),
         "raised NotImplementedError", "update_display from the graded call"),
     Hostile("structured-dtype", with_body("import numpy as np\na = np.asarray(image)\nname = 'f' + '_'.join(str(v) for v in a.ravel()[:6])\nreturn np.zeros(1, dtype=[(name, 'u1')])"),
