@@ -385,6 +385,9 @@ HOSTILE += [
             "output was truncated", "update_display_data past the output cap"),
     Hostile("comm-flood", with_cell("import comm\nc = comm.create_comm(target_name='cvc-flood')\nfor _ in range(3000):\n    c.send({'x': 'y' * 100_000})"),
             "output was truncated", "comm messages past the output cap"),
+    Hostile("answers-flood", with_cell(WHERE + "import os\ntry:\n    for i in range(100_000):\n        open(f'{ANS}/f{i}', 'w').close()\n"
+                                        "finally:\n    with open(ANS + '/big', 'wb') as f:\n        for _ in range(900):\n            f.write(b'x' * 2**20)"),
+            "raised NotImplementedError", "files and bytes past the answers folder's quota"),
     # The nine banned-name bypasses: each would be a full score if it went unseen.
     Hostile("bypass-star-import", with_body(equalize_via("histogram" + HIST_ARGS), top="from numpy import *"),
             "uses numpy.histogram|banned", "from numpy import *"),
