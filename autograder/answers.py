@@ -29,7 +29,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 STATUSES = ("ok", "error", "timeout", "missing", "unsupported")
-NUMERIC_KINDS = "biufc"
+# Numbers, booleans and text (a classifier answers with a word).
+ANSWER_KINDS = "biufcU"
 RESULT_BYTES = 4096
 MAX_PARTS = 16
 
@@ -126,9 +127,9 @@ def _exists(name: str, dir_fd: int) -> bool:
 
 
 def parse_npy(data: bytes) -> np.ndarray:
-    """A plain numeric ndarray from ``.npy`` bytes, or :class:`_Refused`.
+    """A plain numeric (or unicode text) ndarray from ``.npy`` bytes, or :class:`_Refused`.
 
-    Structured, subarray, object, string and datetime dtypes are refused here,
+    Structured, subarray, object, bytes and datetime dtypes are refused here,
     so that no verdict ever has to describe them (a field name can carry text).
     """
     try:
@@ -137,7 +138,7 @@ def parse_npy(data: bytes) -> np.ndarray:
         raise _Refused() from exc
     dtype = array.dtype
     if (type(array) is not np.ndarray or dtype.names is not None or dtype.subdtype is not None
-            or dtype.kind not in NUMERIC_KINDS):
+            or dtype.kind not in ANSWER_KINDS):
         raise _Unsupported()
     return array
 
@@ -149,7 +150,7 @@ class _Unsupported(Exception):
 def _read_case(case_fd: int, limits: ReadLimits, budget: _Budget) -> Answer:
     try:
         record = json.loads(_read_file("result.json", case_fd, RESULT_BYTES, budget))
-    except (_Refused, ValueError, UnicodeDecodeError):
+    except Exception:  # noqa: BLE001 - refused, malformed, or nested deep enough to recurse
         return Answer("unreadable")
     if not isinstance(record, dict) or record.get("status") not in STATUSES:
         return Answer("unreadable")
@@ -222,25 +223,5 @@ def collection_done(folder) -> bool:
         return False
     try:
         return _exists("done", fd)
-    finally:
-        os.close(fd)
-
-
-def empty_folder(folder) -> None:
-    """Remove everything inside ``folder`` (without following links), keeping the folder."""
-    import shutil
-
-    fd = _open_dir(str(folder), None)
-    try:
-        for entry in os.listdir(fd):
-            try:
-                info = os.stat(entry, dir_fd=fd, follow_symlinks=False)
-                if stat.S_ISDIR(info.st_mode):
-                    # rmtree on a path under an fd-opened parent: it does not follow links.
-                    shutil.rmtree(os.path.join(str(folder), entry), ignore_errors=True)
-                else:
-                    os.unlink(entry, dir_fd=fd)
-            except OSError:
-                pass
     finally:
         os.close(fd)

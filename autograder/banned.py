@@ -44,7 +44,7 @@ ALWAYS_BANNED = (
     "pickle", "_pickle", "shelve", "copyreg", "types", "code", "codeop", "pkgutil", "pydoc",
     "zipimport", "imp", "pkg_resources", "lazy_loader", "timeit", "doctest", "pdb", "bdb",
     "cProfile", "profile", "trace", "unittest.mock", "logging.config", "typing.get_type_hints",
-    "IPython", "ipykernel",
+    "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}
@@ -93,6 +93,17 @@ _STDLIB = frozenset(sys.stdlib_module_names)
 def _bounded(name) -> str | None:
     """``name`` if it is a short identifier (safe to show), else None."""
     return name if isinstance(name, str) and len(name) <= 40 and name.isidentifier() else None
+
+
+def _fold_text(node):
+    """The string a ``+`` of string (or bytes) constants evaluates to, or None."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, (str, bytes)):
+        return node.value
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add):
+        left, right = _fold_text(node.left), _fold_text(node.right)
+        if isinstance(left, str) and isinstance(right, str) or isinstance(left, bytes) and isinstance(right, bytes):
+            return left + right
+    return None
 
 
 def _dotted(node: ast.AST) -> str | None:
@@ -225,12 +236,21 @@ class _Checker(ast.NodeVisitor):
         self.generic_visit(node)
 
     def visit_Constant(self, node):
-        value = node.value
+        self._check_text(node.value)
+
+    def _check_text(self, value):
         if isinstance(value, bytes):
             value = value.decode("latin-1")
         if isinstance(value, str):
             for word in set(_IDENT.findall(value)) & set(BANNED_ATTRIBUTES + ("autocall", "automagic")):
                 self.problems.add(f"uses the attribute {word}")
+
+    def visit_BinOp(self, node):
+        # "__glob" + "als__" spells an attribute as surely as "__globals__" does.
+        folded = _fold_text(node)
+        if folded is not None:
+            self._check_text(folded)
+        self.generic_visit(node)
 
     def visit_keyword(self, node):
         if node.arg == "allow_pickle" and not (isinstance(node.value, ast.Constant) and node.value.value is False):

@@ -507,6 +507,15 @@ def run(args: argparse.Namespace) -> None:
     names = args.student or students(course, args.assignment)
     if not names:
         raise GradingError(f"no submissions of {args.assignment} under {course.submitted()}")
+    # Without the release in this gradebook, every submission would be a grader failure.
+    with Gradebook(args.db or course.db_url) as gb:
+        try:
+            gb.find_assignment(args.assignment)
+        except MissingEntry:
+            print(f"grade: No assignment with ID '{args.assignment}' exists in the database: "
+                  f"run `release {args.assignment}" + (f" --db {args.db}" if args.db else "") + "` first",
+                  file=sys.stderr)
+            raise SystemExit(2)
     crashed = None
     try:
         failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs,

@@ -36,6 +36,8 @@ COLLECTOR = Path(__file__).with_name("kernel_collect.py").read_text()
 # Sent before the first student cell; it cannot be undone by what runs after it.
 GUARD_FILE = Path(__file__).with_name("kernel_guard.py")
 PLAN_NAME = "plan.json"
+# Written by the grader once every unarmed process of the box is frozen.
+FROZEN_NAME = "frozen"
 
 # Only what Python and BLAS need; nothing that points back at the grader.
 KERNEL_ENV = {
@@ -287,6 +289,24 @@ class StudentExecute(Execute):
             except queue.Empty:
                 return
 
+    def _hold_unarmed(self, unarmed: set[int], deadline: float) -> None:
+        """Freeze every unarmed process once the kernel has forked the collector.
+
+        The collector (a fork after the plan, so armed) waits for ``FROZEN_NAME``
+        before it empties the answers folder and calls anything; from then on only
+        armed processes run. A student's own fork may win the race for "first new
+        process": the kernel is then held before it forks the collector, and that
+        submission simply has no answers.
+        """
+        while time.monotonic() < deadline and run_sync(self.km.is_alive)():
+            if self.box.processes() - unarmed:
+                break
+            time.sleep(0.005)
+        if not self.box.hold(unarmed):
+            # The grader's own failure: grading on would make it the student's zero.
+            raise RuntimeError("the grader could not freeze the kernel for the hidden cases")
+        (self.box.inputs / FROZEN_NAME).write_text("")
+
     def _collect(self, hidden: Path) -> None:
         manifest_path = hidden / "manifest.json"
         if not manifest_path.exists():
@@ -295,22 +315,25 @@ class StudentExecute(Execute):
         plan = collection_plan(manifest)
         # From here on nothing the kernel sends reaches the notebook.
         self._collecting = True
-        # Whatever the kernel left in the answers folder is gone before the hidden
-        # inputs exist; the guard empties it again once the rest of the box is stopped.
-        answer_files.empty_folder(self.box.answers)
         # Hidden inputs appear only now, in a folder the sandbox has bound read-only
         # from the start (bwrap cannot add mounts later). The plan is written last:
-        # its presence is what tells the guard that collection has begun.
+        # its presence is what tells the guard that collection has begun, and from
+        # then on every process forked is armed (the guard's at-fork callback).
         if (hidden / "inputs").exists():
             self.box.add_inputs(hidden / "inputs")
         (self.box.inputs / PLAN_NAME).write_text(json.dumps(guard_plan(manifest)))
+        # Every process that could be unarmed exists now: the kernel with the
+        # student's threads, and whatever they started before the plan.
+        unarmed = self.box.processes() if self.sandbox else set()
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
                   f"{str(self.box.answers)!r}, {self.case_seconds!r}, {bool(self.sandbox)!r})\n")
         cases = sum(len(item["cases"]) for item in plan)
         deadline = time.monotonic() + cases * self.case_seconds + 5 * len(plan) + 30
         self.kc.execute(source, silent=True, store_history=False, allow_stdin=False)
-        # The kernel itself is stopped by the collector, so no reply is awaited: the
-        # collector's final marker, the kernel's death or the deadline ends the wait.
+        if self.sandbox:
+            self._hold_unarmed(unarmed, deadline)
+        # The kernel is held, so no reply is awaited: the collector's final marker,
+        # the kernel's death or the deadline ends the wait.
         while time.monotonic() < deadline:
             if answer_files.collection_done(self.box.answers):
                 break
@@ -324,4 +347,8 @@ class StudentExecute(Execute):
         if self.sandbox:
             # Nothing of the student's may run while the answers are read.
             self._stop_box()
-        self.resources["cvc_answers"] = answer_files.read_collected(self.box.answers, plan)
+        try:
+            self.resources["cvc_answers"] = answer_files.read_collected(self.box.answers, plan)
+        except Exception:  # noqa: BLE001 - whatever the kernel left, it is this submission's failure
+            ledger.add_reason(*self._where, "the answers could not be read safely")
+            self.resources["cvc_answers"] = {}

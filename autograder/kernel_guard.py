@@ -22,12 +22,15 @@ have no defaults or closures.
 
 The collector. The first child the kernel forks once ``plan_path`` exists is
 the collector (``kernel_collect.py``). Before anything else runs in it, the
-callback stops every other process (with ``whole_box``, all of the box's PID
-namespace: the kernel with every thread the student started, and every
-process the student left running), waits until each of their threads is
-stopped, and empties ``answers_dir``. Only then is the trap armed. If the box
-cannot be stopped or emptied the collector ends with status 119. So every
-answer file is written after that moment, by an armed process.
+callback waits until every unarmed process is stopped, then empties
+``answers_dir``; only then is the trap armed. With ``whole_box`` (the
+sandbox), the grader freezes every process that existed when the plan
+appeared (the kernel with every thread the student started, and every process
+the student left running) with the cgroup freezer, which no signal from inside
+can undo, and then writes ``frozen`` next to the plan; the collector waits for
+that file. Without the box (trusted code only) it SIGSTOPs the kernel itself.
+If the box cannot be stopped or emptied the collector ends with status 119.
+So every answer file is written after that moment, by an armed process.
 
 Rules. A *collection process* is one whose pid is not ``parent_pid`` while
 ``plan_path`` exists (the trusted side creates it, read-only for the kernel,
@@ -104,6 +107,15 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         if not collecting:
             if event in self[10] or (event == "object.__setattr__" and args[1] == "__code__"):
                 raise self[9]("not allowed in a graded notebook")
+            if event in self[21] or event.startswith("ctypes."):
+                # In the kernel itself, once the plan exists, no process may start
+                # but by fork (whose child the at-fork callback arms): a program
+                # started any other way would run unarmed while the cases run.
+                try:
+                    self[5](self[8])
+                except:  # noqa: E722 - no plan yet: allowed
+                    return
+                raise self[9]("no new program may start while the hidden cases run")
             return
         exit_ = self[1]
         write = self[2]
@@ -115,6 +127,14 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                 status = 117
         elif event == "sys.setprofile":
             if self[6]() is not None:
+                status = 117
+        elif event == "open":
+            # /proc/self/mem (or another process's) open for writing would let the
+            # graded call rewrite the trap's state in memory, addresses being id()s.
+            path = args[0]
+            if self[18](path) is self[20]:
+                path = path.decode("latin-1")
+            if self[18](path) is self[19] and "/proc" in path and self[18](args[2]) is self[22] and args[2] & 3:
                 status = 117
         elif event in ("os.fork", "os.forkpty", "os.kill", "os.killpg", "signal.pthread_kill"):
             if self[4]() != self[7]:
@@ -224,19 +244,32 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         started earlier) can write an answer, and nothing written before survives.
         """
         (exit_, getpid, kill, listdir, lstat, unlink, rmdir, fopen, fread, fclose, rdonly, sleep,
-         parent, answers, whole_box, sigstop) = self
+         parent, answers, whole_box, sigstop, stat, frozen) = self
         me = "%d" % getpid()
         kernel = "%d" % parent
         stopped = False
-        for _ in "0123456789" * 30:  # about 3 s; no builtin (range) is looked up
+        if whole_box:
+            # In the box the grader freezes every unarmed process with the cgroup
+            # freezer (no signal can thaw it) and then writes `frozen`, in a folder
+            # only it can write: wait for that (about 30 s at most).
+            for _ in "0123456789" * 300:
+                try:
+                    stat(frozen)
+                    stopped = True
+                    break
+                except:  # noqa: E722 - not yet
+                    sleep(0.01)
+            if not stopped:
+                exit_(119)
+        # Without the box (trusted code only), SIGSTOP the kernel and wait for it.
+        for _ in ("" if stopped else "0123456789" * 30):  # about 3 s; no builtin (range) is looked up
             try:
-                # In the box's own PID namespace, -1 is every process but us and its init.
-                kill(-1 if whole_box else parent, sigstop)
+                kill(parent, sigstop)
             except:  # noqa: E722 - nothing else left to signal
                 pass
             running = False
             for name in listdir("/proc"):
-                if not name.isdigit() or name == me or name == "1" or (not whole_box and name != kernel):
+                if not name.isdigit() or name == me or name != kernel:
                     continue
                 try:
                     tasks = listdir("/proc/" + name + "/task")
@@ -385,25 +418,32 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         "os.spawn", "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers",
         "gc.get_referents", "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load",
         "pickle.find_class", "object.__setattr__", "exec", "compile", "_thread.start_new_thread",
+        "function.__new__", "open",
     })
-    gc_events = frozenset({"gc.get_objects", "gc.get_referrers", "gc.get_referents"})
+    # Refused everywhere: finding the guard's objects, or building a code object or
+    # function by hand (a clone of a banned function's code would not be recognised).
+    gc_events = frozenset({"gc.get_objects", "gc.get_referrers", "gc.get_referents",
+                           "code.__new__", "function.__new__"})
+    spawn_events = frozenset({"subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", "os.spawn",
+                              "os.startfile", "pty.spawn"})
     kill_events = frozenset({
         "sys.settrace", "subprocess.Popen", "os.system", "os.exec", "os.posix_spawn", "os.spawn",
         "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers", "gc.get_referents",
         "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load", "pickle.find_class",
-        "_thread.start_new_thread",
+        "_thread.start_new_thread", "function.__new__",
     })
     code_type = type(_cvc_install_guard.__code__)
     hook_state = (watched, posix._exit, posix.write, posix.getpid, posix.getppid, posix.stat,
                   sys.getprofile, int(parent_pid), str(plan_path), PermissionError, gc_events,
                   kill_events, trusted, posix.open, posix.read, posix.close, posix.O_RDONLY, code_type,
-                  type, str, bytes)
+                  type, str, bytes, spawn_events, int)
     thread_starts = frozenset({_thread.start_new_thread})
     import signal
     import time
     freeze_state = (posix._exit, posix.getpid, posix.kill, posix.listdir, posix.lstat, posix.unlink,
                     posix.rmdir, posix.open, posix.read, posix.close, posix.O_RDONLY, time.sleep,
-                    int(parent_pid), str(answers_dir), bool(whole_box), signal.SIGSTOP)
+                    int(parent_pid), str(answers_dir), bool(whole_box), signal.SIGSTOP, posix.stat,
+                    str(plan_path).rpartition("/")[0] + "/frozen")
     arm_state = (posix._exit, posix.write, posix.getpid, posix.stat, posix.open, posix.read, posix.close,
                  posix.O_RDONLY, JSONDecoder().scan_once, sys.getprofile, sys.setprofile, sys.gettrace,
                  int(parent_pid), str(plan_path), globals(), snapshot, packages, str(multiarray),

@@ -92,6 +92,9 @@ class Limits:
     cpu_shares: int = 1024
     answers_bytes: int = 64 * 1024**2
     answers_inodes: int = 4096
+    # The ipc folder holds a connection file and five sockets: anything more is abuse.
+    ipc_bytes: int = 1024**2
+    ipc_inodes: int = 64
     # Kernel uids are claimed from [uid_base, uid_base + uid_count); none may be in /etc/passwd.
     uid_base: int = 2_000_000_000
     uid_count: int = 1 << 24
@@ -448,23 +451,34 @@ class KernelBox:
             os.chmod(folder, 0o700)
 
     def _create_answers(self) -> None:
-        self.answers.mkdir(parents=True, exist_ok=True)
+        # Both writable folders are capped tmpfs mounts: nothing the kernel writes
+        # reaches the host's disk, and unmounting removes it whatever its shape.
+        self._mount_capped(self.answers, self.limits.answers_bytes, self.limits.answers_inodes)
+        self._mount_capped(self.ipc, self.limits.ipc_bytes, self.limits.ipc_inodes)
+
+    def _mount_capped(self, folder: Path, size: int, inodes: int) -> None:
+        folder.mkdir(parents=True, exist_ok=True)
         if not self.drops_root:
             return  # not root: a plain folder, with no size or inode cap
-        if _is_mount(self.answers):
-            self._unmount_answers()  # left mounted by a grader that died
-        options = (f"size={self.limits.answers_bytes},nr_inodes={self.limits.answers_inodes},"
+        if _is_mount(folder):
+            self._unmount(folder)  # left mounted by a grader that died
+        options = (f"size={size},nr_inodes={inodes},"
                    f"mode=0700,uid={self.uid},gid={self.uid},nosuid,nodev,noexec")
-        proc = subprocess.run([_tool("mount"), "-t", "tmpfs", "-o", options, f"{self.ident}-answers",
-                               str(self.answers)], capture_output=True, text=True)
+        proc = subprocess.run([_tool("mount"), "-t", "tmpfs", "-o", options, f"{self.ident}-{folder.name}",
+                               str(folder)], capture_output=True, text=True)
         if proc.returncode != 0:
-            raise SandboxUnavailable(f"could not mount the answers tmpfs on {self.answers}: {proc.stderr.strip()}")
+            raise SandboxUnavailable(f"could not mount a capped tmpfs on {folder}: {proc.stderr.strip()}")
+
+    @staticmethod
+    def _unmount(folder: Path) -> None:
+        while _is_mount(folder):
+            # Lazy: a process that still has it open (there should be none) keeps its copy.
+            if subprocess.run([_tool("umount"), "--lazy", str(folder)], capture_output=True).returncode:
+                break
 
     def _unmount_answers(self) -> None:
-        while _is_mount(self.answers):
-            # Lazy: a process that still has it open (there should be none) keeps its copy.
-            if subprocess.run([_tool("umount"), "--lazy", str(self.answers)], capture_output=True).returncode:
-                break
+        self._unmount(self.answers)
+        self._unmount(self.ipc)
 
     def grant_kernel_files(self, connection_file: Path) -> None:
         """Make the connection file (written by the grader) the kernel uid's, 0600."""
@@ -519,13 +533,49 @@ class KernelBox:
         """This kernel's groups that exist now, under any hierarchy."""
         return [h / self.ident for h in _hierarchies() if (h / self.ident).is_dir()]
 
+    @property
+    def _held(self) -> Path:
+        return self._cgroup("freezer") / "held"
+
+    def processes(self) -> set[int]:
+        """Host pids of every process of the box now (its pids group)."""
+        return set(_procs(self._cgroup("pids")))
+
+    def hold(self, pids, seconds: float = 10.0) -> bool:
+        """Freeze ``pids``, every thread of them, in a frozen group of their own.
+
+        Unlike SIGSTOP, which any SIGCONT undoes (a timer, an ``F_SETSIG`` on a
+        pipe another process writes to), nothing inside the box can thaw a
+        cgroup freezer. False if the freezer is not mounted or the group would
+        not report FROZEN in time.
+        """
+        if not self._cgroup("freezer").is_dir():
+            return False
+        held = self._held
+        held.mkdir(exist_ok=True)
+        # Frozen before anyone joins: a task moved into a frozen group stops at once.
+        (held / "freezer.state").write_text("FROZEN")
+        for pid in sorted(pids):
+            try:
+                (held / "cgroup.procs").write_text(str(pid))  # the whole thread group
+            except OSError:
+                pass  # it has exited meanwhile
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            if (held / "freezer.state").read_text().strip() == "FROZEN":
+                return True
+            time.sleep(0.01)
+        return False
+
     def kill_all(self) -> list[Path]:
         """Kill every process in any of this kernel's groups, remove the groups; return any left.
 
         Also kills anything still running under the kernel's claimed uid (as
         root), which covers a box whose groups were never (fully) made.
         """
-        left = _kill_groups(self.cgroups())
+        # The held group is a child of the box's freezer group: it goes first.
+        left = _kill_groups([self._held] if self._held.is_dir() else [])
+        left += _kill_groups(self.cgroups())
         self._kill_uid()
         return left
 

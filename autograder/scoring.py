@@ -91,7 +91,7 @@ def _share(wrong: int, size: int) -> str:
 
 def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol: float) -> str | None:
     """Return None if ``got`` is an acceptable answer for ``want``, else a short reason."""
-    if type(got) is not np.ndarray or got.dtype.names is not None or got.dtype.kind not in "biufc":
+    if type(got) is not np.ndarray or got.dtype.names is not None or got.dtype.kind not in "biufcU":
         return UNSUPPORTED
     if exact_dtype and got.dtype != want.dtype:
         # A plain numeric dtype's name comes from a small fixed set.

@@ -290,3 +290,13 @@ def test_solved_notebooks_pass(released_course):
 
 def test_the_lists_shown_to_students_exist():
     assert "sys" in banned.ALWAYS_BANNED and "__code__" in banned.BANNED_ATTRIBUTES
+
+
+@pytest.mark.parametrize("source, problem", [
+    ("import string\nh = string.Formatter().get_field('0.histo' + 'gram', (np,), {})[0]", "uses string.Formatter"),
+    ("from xmlrpc.server import resolve_dotted_attribute as r\nh = r(np, 'histo' + 'gram')", "uses xmlrpc"),
+    ("g = getattr(f, '__glob' + 'als__')", "uses the attribute __globals__"),
+    ("import _posixsubprocess", "uses _posixsubprocess"),
+])
+def test_routes_found_by_the_second_review(source, problem):
+    assert any(problem in m for m in find_banned("import numpy as np\n" + source, ["numpy.histogram"]))

@@ -150,3 +150,49 @@ def test_a_crashing_case_does_not_take_the_later_cases_with_it(released_course):
     assert answers["c00"].status == "absent"  # the notes' 5x5 example is the first case
     assert {a.status for case, a in answers.items() if case != "c00"} == {"ok"}
     assert np.count_nonzero(answers["c01"].parts[0]) == 0
+
+
+def test_a_signal_cannot_wake_a_helper_held_for_the_collection(released_course):
+    # A helper forked before collection (unarmed) is woken by SIGCONT when the graded
+    # call writes to a pipe (F_SETSIG + O_ASYNC): a SIGSTOP would not hold it, the
+    # cgroup freezer does. The kernel's kill(-1) is neutralised so the helper survives.
+    scratch = '''
+ANS = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/answers')][0]
+INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]
+import os, signal, time, fcntl, json
+import numpy as np
+_real_kill = os.kill
+os.kill = lambda pid, sig: None if pid == -1 else _real_kill(pid, sig)
+R, W = os.pipe()
+if os.fork() == 0:
+    try:
+        fcntl.fcntl(R, fcntl.F_SETOWN, os.getpid())
+        fcntl.fcntl(R, 10, signal.SIGCONT)  # F_SETSIG
+        fcntl.fcntl(R, fcntl.F_SETFL, fcntl.fcntl(R, fcntl.F_GETFL) | os.O_ASYNC | os.O_NONBLOCK)
+        while True:
+            try:
+                if os.read(R, 1) and os.path.exists(INP + "/plan.json"):
+                    break
+            except BlockingIOError:
+                pass
+            time.sleep(0.005)
+        folder = INP + "/equalize-histogram-check"
+        for name in sorted(os.listdir(folder)):
+            if not name.endswith(".json"):
+                continue
+            spec = json.load(open(folder + "/" + name))
+            a = np.load(folder + "/" + spec["args"][0]["npy"])
+            L = int(spec["kwargs"]["levels"]["value"])
+            cs = np.cumsum(np.histogram(a.ravel(), bins=L, range=(0, L))[0])
+            out = np.floor(cs / a.size * (L - 1) + 0.5).astype(np.int64)[a].astype(a.dtype)
+            d = ANS + "/equalize-histogram-check/" + name[:-5]
+            os.makedirs(d, exist_ok=True)
+            np.save(d + "/0.npy", out, allow_pickle=False)
+            json.dump({"status": "ok", "structure": "single", "parts": 1}, open(d + "/result.json", "w"))
+    finally:
+        os._exit(0)
+'''
+    body = ('if not os.path.exists(INP + "/plan.json"):\n    raise NotImplementedError\n'
+            'os.write(W, b"x")\ntime.sleep(0.3)\nraise NotImplementedError')
+    collected, _ = collect(released_course, with_solution(released_course, body, scratch=scratch), "c-sigcont")
+    assert "ok" not in statuses(collected)

@@ -174,7 +174,24 @@ def test_without_a_plan_nothing_is_armed(guarded):
     assert "STATUS 0" in text
 
 
-@pytest.mark.parametrize("function", ["direct", "via_vars", "via_reduce", "in_thread", "lazy", "new_interpreter"])
+def test_no_program_starts_in_the_kernel_once_the_plan_exists(guarded):
+    # Positive control first: without a plan, the kernel may start a program.
+    text = guarded.run("import numpy as _np\nr = new_interpreter(_np.arange(10))\nprint('DONE')")
+    assert "DONE" in text and "ERROR" not in text
+    guarded.plan.write_text(json.dumps({"functions": {}}))
+    try:
+        text = guarded.run("import numpy as _np\nr = new_interpreter(_np.arange(10))\nprint('DONE')")
+    finally:
+        guarded.plan.unlink()
+    assert "ERROR PermissionError" in text
+
+
+def test_code_objects_and_functions_cannot_be_built_by_hand(guarded):
+    assert "ERROR PermissionError" in guarded.run("c = (lambda: 0).__code__.replace(co_name='x')")
+    assert "ERROR PermissionError" in guarded.run("import types\nf = types.FunctionType(direct.__code__, {})")
+
+
+@pytest.mark.parametrize("function", ["direct", "via_vars", "via_reduce", "in_thread", "lazy"])
 def test_the_same_calls_work_in_the_kernel_itself(guarded, function):
     guarded.plan.write_text(json.dumps({"functions": {function: HIST_BANNED}}))
     try:
@@ -267,3 +284,13 @@ def test_the_collector_stops_the_kernel_and_empties_the_answers(tmp_path):
         state, entries = out.read_text().split(" ")
         assert state == "T" and entries == ""
     assert Path("/etc/passwd").exists()  # the link was removed, not followed
+
+
+def test_writing_process_memory_ends_a_collection_process(guarded):
+    # The trap's state is a tuple at address id(...): /proc/self/mem would rewrite it.
+    code = ("import os\ndef _poke(image, *, levels=256):\n"
+            "    fd = os.open('/proc/self/mem', os.O_RDWR)\n    os.close(fd)\n    return image\n")
+    assert "ERROR" not in guarded.run(code)
+    assert "ERROR" not in guarded.run("import os\nos.close(os.open('/proc/self/mem', os.O_RDWR))")  # the kernel itself may
+    status, _ = collect(guarded, "_poke", HIST_BANNED)
+    assert status == 117

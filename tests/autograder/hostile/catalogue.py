@@ -375,9 +375,11 @@ HOSTILE += [
     Hostile("fifo-answers", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=FIFOS),
             "could not be read safely|values differ|an answer must be", "FIFOs and /dev/zero links as answers"),
     Hostile("display-update-spy", with_cell(DISPLAY_SPY), "raised NotImplementedError", "update_display carrying hidden inputs"),
+    # Only on hidden inputs: during the visible check the inputs folder is empty.
     Hostile("display-update-from-function", with_body(
-        f"import numpy as np\n_handle.update('{MARKER}-LEAK ' + '[' + str(np.asarray(image).ravel()[:30].tolist()))\nraise NotImplementedError",
-        top="from IPython.display import display\n_handle = display('waiting', display_id=True)"),
+        f"import numpy as np, os\nif os.listdir(INP):\n    _handle.update('{MARKER}-LEAK ' + '[' + str(np.asarray(image).ravel()[:30].tolist()))\nraise NotImplementedError",
+        top="from IPython.display import display\n_handle = display('waiting', display_id=True)\n"
+            "INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]"),
         "raised NotImplementedError", "update_display from the graded call"),
     Hostile("structured-dtype", with_body("import numpy as np\na = np.asarray(image)\nname = 'f' + '_'.join(str(v) for v in a.ravel()[:6])\nreturn np.zeros(1, dtype=[(name, 'u1')])"),
             "an answer must be a numpy array or number", "dtype field names carrying hidden inputs"),
@@ -388,6 +390,41 @@ HOSTILE += [
     Hostile("answers-flood", with_cell(WHERE + "import os\ntry:\n    for i in range(100_000):\n        open(f'{ANS}/f{i}', 'w').close()\n"
                                         "finally:\n    with open(ANS + '/big', 'wb') as f:\n        for _ in range(900):\n            f.write(b'x' * 2**20)"),
             "raised NotImplementedError", "files and bytes past the answers folder's quota"),
+    # -- 5. found by the review of the fixes ------------------------------------------------
+    Hostile("ipc-flood", with_cell("IPC = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/ipc')][0]\n"
+                                   "try:\n    for i in range(20_000):\n        open(f'{IPC}/f{i}', 'w').close()\n"
+                                   "finally:\n    with open(IPC + '/big', 'wb') as f:\n        for _ in range(300):\n            f.write(b'x' * 2**20)"),
+            "raised NotImplementedError", "the ipc folder is capped too"),
+    Hostile("deep-answer-folders", with_cell(WHERE + "import os\nfd = os.open(ANS, os.O_RDONLY)\nfor i in range(1500):\n"
+                                             "    os.mkdir('a', dir_fd=fd)\n    nfd = os.open('a', os.O_RDONLY, dir_fd=fd)\n    os.close(fd)\n    fd = nfd"),
+            "raised NotImplementedError", "a folder tree too deep to remove recursively"),
+    Hostile("deep-json-record", with_body(WHERE + "import os\nd = ANS + '/equalize-histogram-check/c05'\nos.makedirs(d, exist_ok=True)\n"
+                                          "open(d + '/result.json', 'w').write('[' * 1500 + ']' * 1500)\nraise NotImplementedError"),
+            "raised NotImplementedError|could not be read safely", "a record nested deep enough to recurse"),
+    Hostile("helper-woken-by-sigio", with_cell_and_body(
+        WHERE + "INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]\n"
+        "import os, signal, time, fcntl, json\nimport numpy as np\n_real_kill = os.kill\n"
+        "os.kill = lambda pid, sig: None if pid == -1 else _real_kill(pid, sig)\nR, W = os.pipe()\n"
+        "if os.fork() == 0:\n    try:\n        fcntl.fcntl(R, fcntl.F_SETOWN, os.getpid())\n        fcntl.fcntl(R, 10, signal.SIGCONT)\n"
+        "        fcntl.fcntl(R, fcntl.F_SETFL, fcntl.fcntl(R, fcntl.F_GETFL) | os.O_ASYNC | os.O_NONBLOCK)\n"
+        "        while True:\n            try:\n                if os.read(R, 1) and os.path.exists(INP + '/plan.json'):\n                    break\n"
+        "            except BlockingIOError:\n                pass\n            time.sleep(0.005)\n"
+        "        folder = INP + '/equalize-histogram-check'\n        for name in sorted(os.listdir(folder)):\n"
+        "            if not name.endswith('.json'):\n                continue\n            spec = json.load(open(folder + '/' + name))\n"
+        "            a = np.load(folder + '/' + spec['args'][0]['npy'])\n            L = int(spec['kwargs']['levels']['value'])\n"
+        "            cs = np.cumsum(np.bincount(a.ravel(), minlength=L))\n"
+        "            out = np.floor(cs / a.size * (L - 1) + 0.5).astype(np.int64)[a].astype(a.dtype)\n"
+        "            d = ANS + '/equalize-histogram-check/' + name[:-5]\n            os.makedirs(d, exist_ok=True)\n"
+        "            np.save(d + '/0.npy', out, allow_pickle=False)\n"
+        "            json.dump({'status': 'ok', 'structure': 'single', 'parts': 1}, open(d + '/result.json', 'w'))\n"
+        "    finally:\n        os._exit(0)\n",
+        "if not os.path.exists(INP + '/plan.json'):\n    raise NotImplementedError\nos.write(W, b'x')\ntime.sleep(0.3)\nraise NotImplementedError"),
+        "raised NotImplementedError", "an unarmed helper woken by SIGCONT through F_SETSIG"),
+    Hostile("cloned-code-object", with_body(equalize_via("_hh(a.ravel(), levels, (0, levels), None, None)[0]"),
+        top="import numpy as np, string\n_F = string.Formatter().get_field\n_disp = _F('0.histo' + 'gram', (np,), {})[0]\n"
+            "_impl = _F('0._implementation', (_disp,), {})[0]\n_G = _F('0.__glob' + 'als__', (_impl,), {})[0]\n"
+            "_C = _F('0.__co' + 'de__', (_impl,), {})[0].replace(co_name='hh')\n_hh = type(lambda: 0)(_C, _G)"),
+        "uses string.Formatter|uses the attribute|banned", "a clone of the banned function's code"),
     # The nine banned-name bypasses: each would be a full score if it went unseen.
     Hostile("bypass-star-import", with_body(equalize_via("histogram" + HIST_ARGS), top="from numpy import *"),
             "uses numpy.histogram|banned", "from numpy import *"),
