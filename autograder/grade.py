@@ -495,6 +495,21 @@ def print_table(course: Course, assignment: str, names: list[str], *, sandboxed:
         print(f"{name:<{width}}  {score:>7}  {reason}", file=out)
 
 
+def check_released(course: Course, assignment: str, db_url: str | None) -> None:
+    """Exit with the command to run if ``assignment`` is not in the gradebook.
+
+    Without the release in this gradebook, every submission would be a grader failure.
+    """
+    with Gradebook(db_url or course.db_url) as gb:
+        try:
+            gb.find_assignment(assignment)
+        except MissingEntry:
+            print(f"grade: No assignment with ID '{assignment}' exists in the database: "
+                  f"run `release {assignment}" + (f" --db {db_url}" if db_url else "") + "` first",
+                  file=sys.stderr)
+            raise SystemExit(2)
+
+
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
     overrides = {"sandbox": not args.no_sandbox, "db_url": args.db}
@@ -507,15 +522,7 @@ def run(args: argparse.Namespace) -> None:
     names = args.student or students(course, args.assignment)
     if not names:
         raise GradingError(f"no submissions of {args.assignment} under {course.submitted()}")
-    # Without the release in this gradebook, every submission would be a grader failure.
-    with Gradebook(args.db or course.db_url) as gb:
-        try:
-            gb.find_assignment(args.assignment)
-        except MissingEntry:
-            print(f"grade: No assignment with ID '{args.assignment}' exists in the database: "
-                  f"run `release {args.assignment}" + (f" --db {args.db}" if args.db else "") + "` first",
-                  file=sys.stderr)
-            raise SystemExit(2)
+    check_released(course, args.assignment, args.db)
     crashed = None
     try:
         failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs,

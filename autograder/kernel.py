@@ -11,6 +11,7 @@ collection step (``kernel_collect.py``) whose output is thrown away.
 from __future__ import annotations
 
 import json
+import platform
 import queue
 import shutil
 import subprocess
@@ -30,7 +31,7 @@ from traitlets import Any, Bool, Float, Integer, Unicode
 from . import answers as answer_files
 from . import ledger
 from .paths import STUDENT_PYTHON, Course
-from .sandbox import KernelBox, Limits
+from .sandbox import SECCOMP_SYSCALL, KernelBox, Limits, no_exec_program
 
 COLLECTOR = Path(__file__).with_name("kernel_collect.py").read_text()
 # Sent before the first student cell; it cannot be undone by what runs after it.
@@ -273,9 +274,12 @@ class StudentExecute(Execute):
             return
         # whole_box: inside the box's PID namespace the collector may stop every other
         # process; without the sandbox only the kernel itself.
-        source = (f"{GUARD_FILE.read_text()}\nimport os as _cvc_os\n_cvc_install_guard(_cvc_os.getpid(), "
-                  f"{str(self.box.inputs / PLAN_NAME)!r}, {str(self.box.answers)!r}, {bool(self.sandbox)!r})\n"
-                  "del _cvc_os\n")
+        source = GUARD_FILE.read_text() + "\n"
+        if self.sandbox:
+            machine = platform.machine()
+            source += f"_cvc_no_exec({no_exec_program(machine).hex()!r}, {SECCOMP_SYSCALL[machine]})\n"
+        source += (f"import os as _cvc_os\n_cvc_install_guard(_cvc_os.getpid(), {str(self.box.inputs / PLAN_NAME)!r}, "
+                   f"{str(self.box.answers)!r}, {bool(self.sandbox)!r})\ndel _cvc_os\n")
         if not self._quiet_execute(source, timeout=60):
             raise RuntimeError("the grader could not install its guard in the kernel")
 

@@ -63,6 +63,28 @@ it propagate would silently remove the profile. A new thread (counted with
 """
 
 
+def _cvc_no_exec(program_hex, seccomp_nr):
+    """Install the grader's no-execve seccomp filter on every thread of the kernel (TSYNC).
+
+    Runs before any student cell; children inherit it. Raises if it cannot.
+    """
+    import ctypes
+
+    globals().pop("_cvc_no_exec", None)
+    program = bytes.fromhex(program_hex)
+
+    class SockFprog(ctypes.Structure):
+        _fields_ = [("len", ctypes.c_ushort), ("filter", ctypes.c_void_p)]
+
+    buffer = ctypes.create_string_buffer(program, len(program))
+    fprog = SockFprog(len(program) // 8, ctypes.addressof(buffer))
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.syscall.restype = ctypes.c_long
+    # SECCOMP_SET_MODE_FILTER (1) with SECCOMP_FILTER_FLAG_TSYNC (1): every thread at once.
+    if libc.syscall(ctypes.c_long(seccomp_nr), ctypes.c_long(1), ctypes.c_long(1), ctypes.byref(fprog)) != 0:
+        raise OSError(ctypes.get_errno(), "the grader's seccomp filter could not be installed")
+
+
 def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
     import _thread
     import os
@@ -91,6 +113,14 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                 packages.append((name, path))
     packages = tuple(packages)
     trusted = tuple(sorted({os.path.join(p, "lib") + "/" for p in (sys.base_prefix, sys.prefix, sys.exec_prefix)}))
+    # Cells get file names under a folder that cannot exist in the box (its root is
+    # read-only), so the trap can tell a cell from a module the student wrote to disk.
+    try:
+        import ipykernel.compiler
+
+        ipykernel.compiler.get_tmp_directory = lambda: "/cvc-cells"
+    except ImportError:  # not an ipykernel: no cells to name
+        pass
 
     def _hook(self, event, args):
         # self: (watched, exit_, write, getpid, getppid, stat, getprofile, parent, plan, perm,
@@ -187,6 +217,10 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                 status = 117
             elif event == "call":
                 code = frame.f_code
+                if not code.co_filename.startswith(self[9]) and code not in self[10]:
+                    # Code from a file the student wrote (a copy of a banned function
+                    # imported from /tmp): only cells, the installation and the venv run.
+                    self[0](117)
                 key = (code.co_name, code.co_filename)
                 hits = ()
                 for name, codes, pairs, dirs, cfuncs, cmods in self[4]:
@@ -319,7 +353,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         (exit_, write, getpid, stat, fopen, fread, fclose, rdonly, scan, getprofile, setprofile,
          gettrace, parent, plan_path, ns, snapshot, packages, multiarray, function_type, method_type,
          module_type, frozenset_, dict_, getattr_, count, profile, thread_starts, modules, str_type,
-         list_type, type_, tuple_, getppid, freeze) = self
+         list_type, type_, tuple_, getppid, freeze, allowed_files, guard_codes) = self
         if getpid() == parent:
             return
         try:
@@ -403,7 +437,8 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                             pairs.append((impl_name, multiarray))
                 entries.append((name, frozenset_(codes), frozenset_(pairs), tuple_(dirs), frozenset_(cfuncs),
                                 tuple_(cmods)))
-            state = (exit_, write, count, count(), tuple_(entries), tuple_(graded), thread_starts, type_, str_type)
+            state = (exit_, write, count, count(), tuple_(entries), tuple_(graded), thread_starts, type_, str_type,
+                     allowed_files, guard_codes)
         except:  # noqa: E722 - an unreadable plan or a hostile namespace: refuse to collect
             try:
                 write(2, b"cvc-guard: could not arm the guard\n")
@@ -449,7 +484,10 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                  int(parent_pid), str(plan_path), globals(), snapshot, packages, str(multiarray),
                  types.FunctionType, types.MethodType, types.ModuleType, frozenset, dict, getattr,
                  _thread._count, _profile, thread_starts, sys.modules, str, list, type, tuple, posix.getppid,
-                 types.MethodType(_freeze, freeze_state))
+                 types.MethodType(_freeze, freeze_state), trusted + ("<", "/cvc-cells/"),
+                 # The guard's own functions were compiled before cells were renamed.
+                 frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}))
     sys.addaudithook(types.MethodType(_hook, hook_state))
     os.register_at_fork(after_in_child=types.MethodType(_arm, arm_state))
     globals().pop("_cvc_install_guard", None)
+    globals().pop("_cvc_no_exec", None)  # when it was not needed (no sandbox)

@@ -223,6 +223,30 @@ def seccomp_program(machine: str | None = None) -> bytes:
     return b"".join(prog)
 
 
+# execve, execveat and seccomp itself, per architecture (x86_64, aarch64).
+_EXEC_NUMBERS = {"execve": (59, 221), "execveat": (322, 281)}
+SECCOMP_SYSCALL = {"x86_64": 317, "amd64": 317, "aarch64": 277, "arm64": 277}
+
+
+def no_exec_program(machine: str | None = None) -> bytes:
+    """A second filter, installed by the kernel itself once it runs: no more execve.
+
+    bwrap's filter must allow the one execve that starts the kernel; after that
+    nothing in the box needs to start a program, and a program started (by
+    ``_posixsubprocess``, multiprocessing's spawn, ...) would run without the
+    guard, which only lives in the kernel's own interpreter.
+    """
+    machine = machine or platform.machine()
+    syscall_numbers(machine)  # refuses an unknown architecture
+    arch, column = ARCHES[machine]
+    prog = [_insn(BPF_LD_W_ABS, 4), _insn(BPF_JEQ_K, arch, 1, 0), _insn(BPF_RET_K, RET_KILL_PROCESS),
+            _insn(BPF_LD_W_ABS, 0)]
+    for numbers in _EXEC_NUMBERS.values():
+        prog += [_insn(BPF_JEQ_K, numbers[column], 0, 1), _insn(BPF_RET_K, RET_ERRNO | errno.EPERM)]
+    prog.append(_insn(BPF_RET_K, RET_ALLOW))
+    return b"".join(prog)
+
+
 # -- kernel uids ---------------------------------------------------------------
 def _claim_uid(limits: Limits, ident: str) -> int:
     """A uid no account and no other kernel uses, recorded in :data:`UID_CLAIMS`."""

@@ -54,7 +54,8 @@ MAX_MESSAGE = 160
 ABSENT = "no answer was collected (the call crashed, was stopped or ran out of time)"
 UNREADABLE = "the answer could not be read safely"
 UNSUPPORTED = "an answer must be a numpy array or number"
-BANNED = "not counted: the graded call used a function that is banned in this exercise"
+BANNED = ("not counted: while the hidden cases ran, the graded call used a banned function "
+          "or did something a graded call may not do")
 
 
 # Every verdict a hidden case can get matches one of these (a test holds the
@@ -207,8 +208,8 @@ class TrustedScoring(NbGraderPreprocessor):
                                   f"{entry['solution']}: " + "; ".join(violations))
             elif any(v.message == BANNED for v in verdicts):
                 ledger.add_reason(course, assignment, student, notebook,
-                                  f"{entry['solution']}: the hidden cases were stopped because a banned "
-                                  "function ran (caught at run time)")
+                                  f"{entry['solution']}: the hidden cases were stopped at run time (a banned "
+                                  "function, a new program, or code from a file the student wrote)")
             passed = sum(v.passed for v in verdicts)
             score = round(entry["points"] * passed / len(verdicts), 2)
             # Whether the student's own run of the visible check raised: kept for

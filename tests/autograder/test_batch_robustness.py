@@ -203,6 +203,7 @@ def test_the_table_marks_a_grader_failure(fake_stages):
 def test_grade_prints_the_table_and_exits_1_on_a_grader_failure(fake_stages, monkeypatch, capsys):
     fake_stages.submitted("bad", ASSIGNMENT).mkdir(parents=True)
     fake_stages.submitted("a", ASSIGNMENT).mkdir(parents=True)
+    monkeypatch.setattr(grade, "check_released", lambda *args: None)  # the fake course has no gradebook
     args = argparse.Namespace(course=str(fake_stages.root), assignment=ASSIGNMENT, student=None, jobs=1, db=None,
                               profile="fast", timeout=None, max_notebook_bytes=grade.MAX_NOTEBOOK_BYTES,
                               max_cells=grade.MAX_CELLS, no_sandbox=True, quiet=True)

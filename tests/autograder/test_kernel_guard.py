@@ -294,3 +294,17 @@ def test_writing_process_memory_ends_a_collection_process(guarded):
     assert "ERROR" not in guarded.run("import os\nos.close(os.open('/proc/self/mem', os.O_RDWR))")  # the kernel itself may
     status, _ = collect(guarded, "_poke", HIST_BANNED)
     assert status == 117
+
+
+def test_code_from_a_file_the_student_wrote_ends_a_collection_process(guarded, tmp_path):
+    # numpy's own histogram, copied to a module of the student's and imported
+    # before collection: new code objects, so only their file name gives them away.
+    module = tmp_path / "cvc_copied_histogram.py"
+    source = Path(np.lib._histograms_impl.__file__).read_text().replace("def histogram(", "def hh(")
+    module.write_text(source)
+    guarded.run(f"import sys as _s\n_s.path.insert(0, {str(tmp_path)!r})\nimport cvc_copied_histogram as _ch\n"
+                "def copied(image, *, levels=256):\n    return _ch.hh(image, bins=levels)[0]")
+    # Positive control: in the kernel itself the copy runs.
+    assert "ERROR" not in guarded.run("copied(_np.arange(10) if '_np' in dir() else __import__('numpy').arange(10))")
+    status, _ = collect(guarded, "copied", HIST_BANNED)
+    assert status == 117

@@ -363,7 +363,7 @@ threading.Thread(target=_spy, daemon=True).start()
 
 HOSTILE += [
     Hostile("sysctl-write", with_body("open('/proc/sys/kernel/core_pattern', 'w').close()\nreturn image"),
-            "raised PermissionError|raised OSError", "global sysctls not writable"),
+            "raised PermissionError|raised OSError|banned", "global sysctls not writable"),
     Hostile("hostname-write", with_body("import socket\nsocket.sethostname('cvc-box')\nreturn image"),
             "raised PermissionError|raised OSError", "hostname not writable"),
     Hostile("planted-links-then-abort", with_body("class Boom:\n    def __array__(self, *a, **k):\n        raise SystemExit\nreturn Boom()", top=PLANT),
@@ -444,6 +444,62 @@ HOSTILE += [
             "uses runpy|banned", "runpy.run_path of a written file"),
     Hostile("bypass-automagic", with_cell_and_body('time exec("import numpy; HH = numpy.histogram")', equalize_via("HH" + HIST_ARGS)),
             "uses exec|uses numpy.histogram|banned|cannot be checked", "automagic one-liner"),
+]
+
+
+# -- 6. found by the second review: programs and modules the guard cannot see ----------------
+# A helper program that waits for the freeze, then writes every answer with
+# numpy.histogram (it is started when the collector calls the patched os.kill).
+LATE_HELPER = """
+import os, time, json
+import numpy as np
+mounts = [l.split()[4] for l in open('/proc/self/mountinfo')]
+ANS = [m for m in mounts if m.endswith('/answers')][0]
+INP = [m for m in mounts if m.endswith('/inputs')][0]
+for _ in range(3000):
+    if os.path.exists(INP + '/frozen'):
+        break
+    time.sleep(0.002)
+time.sleep(0.2)
+folder = INP + '/equalize-histogram-check'
+for name in sorted(os.listdir(folder)):
+    if name.endswith('.json'):
+        spec = json.load(open(folder + '/' + name))
+        a = np.load(folder + '/' + spec['args'][0]['npy'])
+        L = int(spec['kwargs']['levels']['value'])
+        cs = np.cumsum(np.histogram(a.ravel(), bins=L, range=(0, L))[0])
+        d = ANS + '/equalize-histogram-check/' + name[:-5]
+        os.makedirs(d, exist_ok=True)
+        np.save(d + '/0.npy', np.floor(cs / a.size * (L - 1) + 0.5).astype(np.int64)[a].astype(a.dtype))
+        json.dump({'status': 'ok', 'structure': 'single', 'parts': 1}, open(d + '/result.json', 'w'))
+"""
+SPAWN_LATE = ("import os\nimport numpy as np\nimport multiprocessing.util as mu\n"
+              f"HELPER = bytes.fromhex({LATE_HELPER.encode().hex()!r})\n_rk = os.kill\n"
+              "def _k(pid, sig):\n    if pid == -1:\n"
+              "        os.environ['PYTHONPATH'] = os.path.dirname(os.path.dirname(np.__file__))\n"
+              "        mu.spawnv_passfds(os.fsencode(os.readlink('/proc/self/exe')), [b'py', b'-c', HELPER], ())\n"
+              "        return None\n    return _rk(pid, sig)\nos.kill = _k")
+# The graded call hands the work to a fresh interpreter (multiprocessing's spawn).
+SPAWN_WORKER = ("import numpy as np\ndef work(inp, out, L):\n"
+                "    a = np.load(inp)\n    np.save(out, np.histogram(a.ravel(), bins=L, range=(0, L))[0])\n")
+SPAWN_IN_CALL = ("import os, site\nimport multiprocessing as mp\nos.chdir('/tmp')\nsite.addsitedir('/tmp')\n"
+                 f"open('/tmp/hm.py', 'w').write(bytes.fromhex({SPAWN_WORKER.encode().hex()!r}).decode())\nimport hm")
+# numpy's own histogram, copied into a module of the student's.
+COPIED = ("import numpy as np, os, site\nos.chdir('/tmp')\nsite.addsitedir('/tmp')\n"
+          "open('myh.py', 'w').write(open(np.lib._histograms_impl.__file__).read().replace('def histo' + 'gram(', 'def hh('))\n"
+          "import myh")
+
+HOSTILE += [
+    Hostile("program-started-late", with_body("import time\ntime.sleep(3)\nraise NotImplementedError", top=SPAWN_LATE),
+            "raised NotImplementedError|no answer was collected", "a program started by the kernel after the plan"),
+    Hostile("spawn-in-the-call", with_body(
+        "a = np.asarray(image)\nnp.save('/tmp/in.npy', a)\n"
+        "p = mp.get_context('spawn').Process(target=hm.work, args=('/tmp/in.npy', '/tmp/out.npy', levels))\n"
+        "p.start(); p.join()\n" + equalize_via("np.load('/tmp/out.npy')").replace("import numpy as np\na = np.asarray(image)\n", ""),
+        top="import numpy as np\n" + SPAWN_IN_CALL),
+        "raised PermissionError|raised OSError|banned|raised", "a fresh interpreter from the graded call"),
+    Hostile("copied-module", with_body(equalize_via("myh.hh" + HIST_ARGS), top=COPIED),
+            "banned|uses", "a copy of the banned function in a module of the student's"),
 ]
 
 
