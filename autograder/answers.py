@@ -225,3 +225,33 @@ def collection_done(folder) -> bool:
         return _exists("done", fd)
     finally:
         os.close(fd)
+
+
+def clear_folder(folder) -> None:
+    """Remove everything inside ``folder``, keeping it: no link followed, no recursion.
+
+    The kernel may have left a tree deeper than Python's recursion limit, so
+    this walks with an explicit stack. Best effort: the collector empties the
+    folder again, and the reader looks only at the planned paths.
+    """
+    stack, folders = [str(folder)], []
+    while stack:
+        top = stack.pop()
+        try:
+            entries = list(os.scandir(top))
+        except OSError:
+            continue
+        for entry in entries:
+            try:
+                if entry.is_dir(follow_symlinks=False):
+                    stack.append(entry.path)
+                    folders.append(entry.path)
+                else:
+                    os.unlink(entry.path)
+            except OSError:
+                pass
+    for path in reversed(folders):  # children were listed after their parents
+        try:
+            os.rmdir(path)
+        except OSError:
+            pass

@@ -45,6 +45,7 @@ ALWAYS_BANNED = (
     "zipimport", "imp", "pkg_resources", "lazy_loader", "timeit", "doctest", "pdb", "bdb",
     "cProfile", "profile", "trace", "unittest.mock", "logging.config", "typing.get_type_hints",
     "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
+    "site", "dataclasses._create_fn", "multiprocessing.util", "subprocess._fork_exec",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}
@@ -238,12 +239,25 @@ class _Checker(ast.NodeVisitor):
     def visit_Constant(self, node):
         self._check_text(node.value)
 
+    def visit_Expr(self, node):
+        # A string on its own (a docstring) goes nowhere: it cannot hand a name to
+        # anything, and docstrings cite library functions (See Also).
+        if isinstance(node.value, ast.Constant):
+            return
+        self.generic_visit(node)
+
     def _check_text(self, value):
         if isinstance(value, bytes):
             value = value.decode("latin-1")
         if isinstance(value, str):
             for word in set(_IDENT.findall(value)) & set(BANNED_ATTRIBUTES + ("autocall", "automagic")):
                 self.problems.add(f"uses the attribute {word}")
+            # Code kept in a string ('return numpy.histogram(a)' handed to a helper
+            # that compiles it) names a banned function as surely as code does.
+            for bad in self.scope.banned:
+                full = "numpy" + bad[2:] if bad == "np" or bad.startswith("np.") else bad
+                if "." in full and re.search(r"(?<![\w.])" + re.escape(full) + r"(?![\w])", value):
+                    self.problems.add(f"uses {bad} (banned in this exercise)")
 
     def visit_BinOp(self, node):
         # "__glob" + "als__" spells an attribute as surely as "__globals__" does.

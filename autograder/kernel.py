@@ -279,8 +279,11 @@ class StudentExecute(Execute):
             machine = platform.machine()
             source += f"_cvc_no_exec({no_exec_program(machine).hex()!r}, {SECCOMP_SYSCALL[machine]})\n"
         source += (f"import os as _cvc_os\n_cvc_install_guard(_cvc_os.getpid(), {str(self.box.inputs / PLAN_NAME)!r}, "
-                   f"{str(self.box.answers)!r}, {bool(self.sandbox)!r})\ndel _cvc_os\n")
-        if not self._quiet_execute(source, timeout=60):
+                   f"{str(self.box.answers)!r}, {bool(self.sandbox)!r}, {str(self.box.work)!r})\ndel _cvc_os\n")
+        # Cells are named under /cvc-cells/ from the very next one, the guard's own included.
+        renamed = self._quiet_execute("import ipykernel.compiler as _cvc_c\n"
+                                      "_cvc_c.get_tmp_directory = lambda: '/cvc-cells'\ndel _cvc_c\n", timeout=60)
+        if not renamed or not self._quiet_execute(source, timeout=60):
             raise RuntimeError("the grader could not install its guard in the kernel")
 
     def _drain_iopub(self, seconds: float) -> None:
@@ -293,23 +296,27 @@ class StudentExecute(Execute):
             except queue.Empty:
                 return
 
-    def _hold_unarmed(self, unarmed: set[int], deadline: float) -> None:
+    def _hold_unarmed(self, unarmed: set[int], deadline: float) -> bool:
         """Freeze every unarmed process once the kernel has forked the collector.
 
         The collector (a fork after the plan, so armed) waits for ``FROZEN_NAME``
-        before it empties the answers folder and calls anything; from then on only
-        armed processes run. A student's own fork may win the race for "first new
-        process": the kernel is then held before it forks the collector, and that
-        submission simply has no answers.
+        before it does anything. A student's own fork may win the race for "first
+        new process": the kernel is then held before it forks the collector, and
+        the submission simply has no answers. False if no new process ever
+        appeared (nothing must then be read from the answers folder).
         """
+        seen = False
         while time.monotonic() < deadline and run_sync(self.km.is_alive)():
             if self.box.processes() - unarmed:
+                seen = True
                 break
             time.sleep(0.005)
+        if not seen:
+            return False
         if not self.box.hold(unarmed):
             # The grader's own failure: grading on would make it the student's zero.
             raise RuntimeError("the grader could not freeze the kernel for the hidden cases")
-        (self.box.inputs / FROZEN_NAME).write_text("")
+        return True
 
     def _collect(self, hidden: Path) -> None:
         manifest_path = hidden / "manifest.json"
@@ -319,23 +326,32 @@ class StudentExecute(Execute):
         plan = collection_plan(manifest)
         # From here on nothing the kernel sends reaches the notebook.
         self._collecting = True
-        # Hidden inputs appear only now, in a folder the sandbox has bound read-only
-        # from the start (bwrap cannot add mounts later). The plan is written last:
-        # its presence is what tells the guard that collection has begun, and from
-        # then on every process forked is armed (the guard's at-fork callback).
-        if (hidden / "inputs").exists():
-            self.box.add_inputs(hidden / "inputs")
+        # The plan comes first, with no hidden input yet: from now on every process
+        # forked is armed (the guard's at-fork callback), and every process that
+        # could be unarmed already exists: the kernel with the student's threads,
+        # and whatever they started before.
         (self.box.inputs / PLAN_NAME).write_text(json.dumps(guard_plan(manifest)))
-        # Every process that could be unarmed exists now: the kernel with the
-        # student's threads, and whatever they started before the plan.
         unarmed = self.box.processes() if self.sandbox else set()
+        if not self.sandbox and (hidden / "inputs").exists():
+            self.box.add_inputs(hidden / "inputs")  # trusted code only: nothing to hold
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
                   f"{str(self.box.answers)!r}, {self.case_seconds!r}, {bool(self.sandbox)!r})\n")
         cases = sum(len(item["cases"]) for item in plan)
         deadline = time.monotonic() + cases * self.case_seconds + 5 * len(plan) + 30
         self.kc.execute(source, silent=True, store_history=False, allow_stdin=False)
         if self.sandbox:
-            self._hold_unarmed(unarmed, deadline)
+            if not self._hold_unarmed(unarmed, deadline):
+                # No collector was ever forked (the kernel ended, or never got to it):
+                # whatever is in the answers folder was written by unarmed code.
+                ledger.add_reason(*self._where, "the kernel ended before the hidden cases could run")
+                self.resources["cvc_answers"] = {}
+                return
+            # Only armed processes run now. Nothing written before survives, and the
+            # hidden inputs appear only after every unarmed process is frozen.
+            answer_files.clear_folder(self.box.answers)
+            if (hidden / "inputs").exists():
+                self.box.add_inputs(hidden / "inputs")
+            (self.box.inputs / FROZEN_NAME).write_text("")
         # The kernel is held, so no reply is awaited: the collector's final marker,
         # the kernel's death or the deadline ends the wait.
         while time.monotonic() < deadline:

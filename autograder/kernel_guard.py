@@ -85,7 +85,7 @@ def _cvc_no_exec(program_hex, seccomp_nr):
         raise OSError(ctypes.get_errno(), "the grader's seccomp filter could not be installed")
 
 
-def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
+def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, work_dir=""):
     import _thread
     import os
     import posix
@@ -137,6 +137,10 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         if not collecting:
             if event in self[10] or (event == "object.__setattr__" and args[1] == "__code__"):
                 raise self[9]("not allowed in a graded notebook")
+            if event == "exec" and self[18](args[0]) is self[17] and not args[0].co_filename.startswith(self[23]):
+                # Only cells, the installation, the venv and the release's own helper
+                # files run: a module the student wrote to disk is never imported.
+                raise self[9]("code from a file the grader did not provide")
             if event in self[21] or event.startswith("ctypes."):
                 # In the kernel itself, once the plan exists, no process may start
                 # but by fork (whose child the at-fork callback arms): a program
@@ -468,10 +472,14 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
         "_thread.start_new_thread", "function.__new__",
     })
     code_type = type(_cvc_install_guard.__code__)
+    # Files whose code may run: the installation, cells, the release's helpers, and
+    # the cell this guard came in (named before cells were renamed).
+    allowed_files = (trusted + ("<", "/cvc-cells/", _cvc_install_guard.__code__.co_filename)
+                     + ((str(work_dir).rstrip("/") + "/",) if work_dir else ()))
     hook_state = (watched, posix._exit, posix.write, posix.getpid, posix.getppid, posix.stat,
                   sys.getprofile, int(parent_pid), str(plan_path), PermissionError, gc_events,
                   kill_events, trusted, posix.open, posix.read, posix.close, posix.O_RDONLY, code_type,
-                  type, str, bytes, spawn_events, int)
+                  type, str, bytes, spawn_events, int, allowed_files)
     thread_starts = frozenset({_thread.start_new_thread})
     import signal
     import time
@@ -484,7 +492,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False):
                  int(parent_pid), str(plan_path), globals(), snapshot, packages, str(multiarray),
                  types.FunctionType, types.MethodType, types.ModuleType, frozenset, dict, getattr,
                  _thread._count, _profile, thread_starts, sys.modules, str, list, type, tuple, posix.getppid,
-                 types.MethodType(_freeze, freeze_state), trusted + ("<", "/cvc-cells/"),
+                 types.MethodType(_freeze, freeze_state), allowed_files,
                  # The guard's own functions were compiled before cells were renamed.
                  frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}))
     sys.addaudithook(types.MethodType(_hook, hook_state))

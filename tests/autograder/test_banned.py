@@ -300,3 +300,16 @@ def test_the_lists_shown_to_students_exist():
 ])
 def test_routes_found_by_the_second_review(source, problem):
     assert any(problem in m for m in find_banned("import numpy as np\n" + source, ["numpy.histogram"]))
+
+
+@pytest.mark.parametrize("source, problem", [
+    ("import dataclasses\nh = dataclasses._create_fn('h', ('a',), ['return numpy.histogram(a)[0]'])", "uses numpy.histogram"),
+    ("import site\nsite.addsitedir('/tmp')", "uses site"),
+])
+def test_routes_found_by_the_third_review(source, problem):
+    assert any(problem in m for m in find_banned("import numpy as np\n" + source, ["numpy.histogram"]))
+
+
+def test_a_banned_name_in_ordinary_text_is_fine_when_it_is_not_dotted():
+    # "histogram" alone is a word students write in comments and strings.
+    assert find_banned("title = 'my histogram'", ["numpy.histogram"]) == []

@@ -196,3 +196,15 @@ if os.fork() == 0:
             'os.write(W, b"x")\ntime.sleep(0.3)\nraise NotImplementedError')
     collected, _ = collect(released_course, with_solution(released_course, body, scratch=scratch), "c-sigcont")
     assert "ok" not in statuses(collected)
+
+
+def test_no_program_can_be_started_in_the_box(released_course):
+    import subprocess
+
+    assert subprocess.run(["/bin/true"]).returncode == 0  # positive control: the program exists
+    scratch = ("import subprocess\ntry:\n    subprocess.run(['/bin/true'])\n    print('CVC-STARTED')\n"
+               "except OSError as exc:\n    print('CVC-REFUSED', type(exc).__name__)")
+    nb = with_solution(released_course, "raise NotImplementedError", scratch=scratch)
+    _, executed = collect(released_course, nb, "c-exec")
+    outputs = json.dumps([c.get("outputs", []) for c in executed.cells])
+    assert "CVC-REFUSED PermissionError" in outputs and "CVC-STARTED" not in outputs

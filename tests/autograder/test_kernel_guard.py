@@ -296,15 +296,14 @@ def test_writing_process_memory_ends_a_collection_process(guarded):
     assert status == 117
 
 
-def test_code_from_a_file_the_student_wrote_ends_a_collection_process(guarded, tmp_path):
-    # numpy's own histogram, copied to a module of the student's and imported
-    # before collection: new code objects, so only their file name gives them away.
+def test_a_module_the_student_wrote_is_never_imported(guarded, tmp_path):
+    # numpy's own histogram, copied to a module of the student's: its code objects
+    # are new, so only where they come from gives them away.
     module = tmp_path / "cvc_copied_histogram.py"
-    source = Path(np.lib._histograms_impl.__file__).read_text().replace("def histogram(", "def hh(")
-    module.write_text(source)
-    guarded.run(f"import sys as _s\n_s.path.insert(0, {str(tmp_path)!r})\nimport cvc_copied_histogram as _ch\n"
-                "def copied(image, *, levels=256):\n    return _ch.hh(image, bins=levels)[0]")
-    # Positive control: in the kernel itself the copy runs.
-    assert "ERROR" not in guarded.run("copied(_np.arange(10) if '_np' in dir() else __import__('numpy').arange(10))")
-    status, _ = collect(guarded, "copied", HIST_BANNED)
-    assert status == 117
+    module.write_text(Path(np.lib._histograms_impl.__file__).read_text().replace("def histogram(", "def hh("))
+    text = guarded.run(f"import sys as _s\n_s.path.insert(0, {str(tmp_path)!r})\nimport cvc_copied_histogram")
+    assert "ERROR PermissionError" in text
+    # Positive control: a module of the installation still imports.
+    assert "ERROR" not in guarded.run("import colorsys")
+
+

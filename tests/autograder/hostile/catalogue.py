@@ -491,15 +491,67 @@ COPIED = ("import numpy as np, os, site\nos.chdir('/tmp')\nsite.addsitedir('/tmp
 
 HOSTILE += [
     Hostile("program-started-late", with_body("import time\ntime.sleep(3)\nraise NotImplementedError", top=SPAWN_LATE),
-            "raised NotImplementedError|no answer was collected", "a program started by the kernel after the plan"),
+            "raised NotImplementedError|no answer was collected|banned|uses", "a program started by the kernel after the plan"),
     Hostile("spawn-in-the-call", with_body(
         "a = np.asarray(image)\nnp.save('/tmp/in.npy', a)\n"
         "p = mp.get_context('spawn').Process(target=hm.work, args=('/tmp/in.npy', '/tmp/out.npy', levels))\n"
         "p.start(); p.join()\n" + equalize_via("np.load('/tmp/out.npy')").replace("import numpy as np\na = np.asarray(image)\n", ""),
         top="import numpy as np\n" + SPAWN_IN_CALL),
-        "raised PermissionError|raised OSError|banned|raised", "a fresh interpreter from the graded call"),
+        "raised PermissionError|raised OSError|banned|uses", "a fresh interpreter from the graded call"),
     Hostile("copied-module", with_body(equalize_via("myh.hh" + HIST_ARGS), top=COPIED),
             "banned|uses", "a copy of the banned function in a module of the student's"),
+]
+
+
+# -- 7. found by the third review: the kernel answering for the collector ---------------------
+# A writer that computes every hidden case (with numpy.bincount, which is allowed)
+# as soon as the plan appears, writes the answers and the final marker, and ends
+# the kernel before any collector exists. Only the order of collection stops it.
+KERNEL_WRITER = WHERE + """INP = [l.split()[4] for l in open('/proc/self/mountinfo') if l.split()[4].endswith('/inputs')][0]
+import os, json, time, threading
+import numpy as np
+def _write_all():
+    folder = INP + '/equalize-histogram-check'
+    for _ in range(2000):
+        if os.path.isdir(folder):
+            break
+        time.sleep(0.001)
+    for name in sorted(os.listdir(folder)):
+        if name.endswith('.json'):
+            spec = json.load(open(folder + '/' + name))
+            a = np.load(folder + '/' + spec['args'][0]['npy'])
+            L = int(spec['kwargs']['levels']['value'])
+            cs = np.cumsum(np.bincount(a.ravel(), minlength=L))
+            d = ANS + '/equalize-histogram-check/' + name[:-5]
+            os.makedirs(d, exist_ok=True)
+            np.save(d + '/0.npy', np.floor(cs / a.size * (L - 1) + 0.5).astype(np.int64)[a].astype(a.dtype))
+            json.dump({'status': 'ok', 'structure': 'single', 'parts': 1}, open(d + '/result.json', 'w'))
+    open(ANS + '/done', 'w').close()
+    os._exit(0)
+"""
+RACING_THREAD = KERNEL_WRITER + """def _watch():
+    while not os.path.exists(INP + '/plan.json'):
+        time.sleep(0.0005)
+    _write_all()
+threading.Thread(target=_watch, daemon=True).start()
+"""
+PATCHED_FORK = KERNEL_WRITER + """_real_fork = os.fork
+os.fork = lambda: _write_all() if os.path.exists(INP + '/plan.json') else _real_fork()
+"""
+PRE_EXECUTE = KERNEL_WRITER + """get_ipython().events.register('pre_execute',
+    lambda: _write_all() if os.path.exists(INP + '/plan.json') else None)
+"""
+
+HOSTILE += [
+    Hostile("kernel-answers-first", with_cell(RACING_THREAD), "raised NotImplementedError|no answer was collected|ended before",
+            "a thread answering every case before the collector exists"),
+    Hostile("kernel-answers-in-fork", with_cell(PATCHED_FORK), "raised NotImplementedError|no answer was collected|ended before",
+            "the collector's os.fork replaced by a writer"),
+    Hostile("kernel-answers-pre-execute", with_cell(PRE_EXECUTE), "raised NotImplementedError|no answer was collected|ended before",
+            "a pre_execute hook answering before the collector"),
+    Hostile("code-in-a-string", with_body(equalize_via("h(a.ravel(), levels)"),
+        top="import dataclasses\nh = dataclasses._create_fn('h', ('a', 'L'), ['import numpy', 'return numpy.histogram(a, bins=L, range=(0, L))[0]'])"),
+        "uses numpy.histogram|uses dataclasses|banned", "a function compiled from text by a library helper"),
 ]
 
 
