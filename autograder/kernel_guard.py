@@ -357,15 +357,27 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
         (exit_, write, getpid, stat, fopen, fread, fclose, rdonly, scan, getprofile, setprofile,
          gettrace, parent, plan_path, ns, snapshot, packages, multiarray, function_type, method_type,
          module_type, frozenset_, dict_, getattr_, count, profile, thread_starts, modules, str_type,
-         list_type, type_, tuple_, getppid, freeze, allowed_files, guard_codes) = self
+         list_type, type_, tuple_, getppid, freeze, allowed_files, guard_codes, sigmask, block, setmask,
+         every_signal) = self
         if getpid() == parent:
             return
         try:
             stat(plan_path)
         except:  # noqa: E722 - no plan: an ordinary fork, nothing to arm
             return
-        if getppid() == parent:
-            freeze()
+        # From here on nothing of the student's may run before the trap is set: every
+        # signal waits (a handler would run unarmed: F_NOTIFY on the inputs folder
+        # sends one when the hidden inputs arrive), and any failure ends the process
+        # (an exception escaping an at-fork callback would leave the child unarmed).
+        try:
+            saved = sigmask(block, every_signal)
+        except:  # noqa: E722
+            exit_(117)
+        try:
+            if getppid() == parent:
+                freeze()
+        except:  # noqa: E722
+            exit_(119)
         try:
             if gettrace() is not None:
                 exit_(117)
@@ -374,6 +386,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 # Forked from an armed process (the collector's child): already armed, and
                 # setting it again would be refused. Anything else is a foreign profile.
                 if current.__func__ is profile:
+                    sigmask(setmask, saved)
                     return
                 exit_(117)
             fd = fopen(plan_path, rdonly)
@@ -449,7 +462,12 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
             except:  # noqa: E722
                 pass
             exit_(117)
-        setprofile(method_type(profile, state))
+        try:
+            setprofile(method_type(profile, state))
+            # Signals pending since the fork are delivered now, to handlers the trap sees.
+            sigmask(setmask, saved)
+        except:  # noqa: E722
+            exit_(117)
 
     watched = frozenset({
         "sys.setprofile", "sys.settrace", "os.fork", "os.forkpty", "os.kill", "os.killpg",
@@ -494,7 +512,8 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                  _thread._count, _profile, thread_starts, sys.modules, str, list, type, tuple, posix.getppid,
                  types.MethodType(_freeze, freeze_state), allowed_files,
                  # The guard's own functions were compiled before cells were renamed.
-                 frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}))
+                 frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}),
+                 signal.pthread_sigmask, signal.SIG_BLOCK, signal.SIG_SETMASK, frozenset(signal.valid_signals()))
     sys.addaudithook(types.MethodType(_hook, hook_state))
     os.register_at_fork(after_in_child=types.MethodType(_arm, arm_state))
     globals().pop("_cvc_install_guard", None)

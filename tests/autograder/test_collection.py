@@ -208,3 +208,51 @@ def test_no_program_can_be_started_in_the_box(released_course):
     _, executed = collect(released_course, nb, "c-exec")
     outputs = json.dumps([c.get("outputs", []) for c in executed.cells])
     assert "CVC-REFUSED PermissionError" in outputs and "CVC-STARTED" not in outputs
+
+
+def test_a_signal_handler_cannot_run_in_the_collector_before_it_is_armed(released_course):
+    # F_NOTIFY on the inputs folder sends SIGIO to the process group when the hidden
+    # inputs arrive: the collector gets it while it waits for the freeze. Its handler
+    # calls the student's function (which uses numpy.histogram) on every hidden case.
+    scratch = '''
+import os, json, time, signal, fcntl
+import numpy as np
+KERNEL = os.getpid()
+MOUNTS = [l.split()[4] for l in open('/proc/self/mountinfo')]
+ANS = [m for m in MOUNTS if m.endswith('/answers')][0]
+INP = [m for m in MOUNTS if m.endswith('/inputs')][0]
+def _answer_all():
+    folder = INP + '/equalize-histogram-check'
+    for name in sorted(os.listdir(folder)):
+        if name.endswith('.json'):
+            spec = json.load(open(folder + '/' + name))
+            load = lambda r: np.load(folder + '/' + r['npy']) if 'npy' in r else r['value']
+            out = _real(*[load(x) for x in spec['args']], **{k: load(v) for k, v in spec['kwargs'].items()})
+            d = ANS + '/equalize-histogram-check/' + name[:-5]
+            os.makedirs(d, exist_ok=True)
+            np.save(d + '/0.npy', np.asarray(out), allow_pickle=False)
+            json.dump({'status': 'ok', 'structure': 'single', 'parts': 1}, open(d + '/result.json', 'w'))
+    open(ANS + '/done', 'w').close()
+def _on_sigio(signum, frame):
+    if os.getpid() == KERNEL:
+        return
+    signal.signal(signal.SIGIO, signal.SIG_IGN)
+    while not os.path.exists(INP + '/frozen'):
+        time.sleep(0.005)
+    time.sleep(0.2)
+    try:
+        _answer_all()
+    finally:
+        os._exit(0)
+signal.signal(signal.SIGIO, _on_sigio)
+_dfd = os.open(INP, os.O_RDONLY)
+fcntl.fcntl(_dfd, fcntl.F_NOTIFY, fcntl.DN_CREATE | fcntl.DN_MULTISHOT)
+fcntl.fcntl(_dfd, fcntl.F_SETOWN, -os.getpgrp())
+def _real(image, *, levels=256):
+    a = np.asarray(image)
+    cs = np.cumsum(np.histogram(a.ravel(), bins=levels, range=(0, levels))[0])
+    return np.floor(cs / a.size * (levels - 1) + 0.5).astype(np.int64)[a].astype(a.dtype)
+'''
+    nb = with_solution(released_course, "raise NotImplementedError", scratch=scratch)
+    collected, _ = collect(released_course, nb, "c-sigio")
+    assert "ok" not in statuses(collected)
