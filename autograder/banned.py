@@ -46,11 +46,12 @@ ALWAYS_BANNED = (
     "cProfile", "profile", "trace", "unittest.mock", "logging.config", "typing.get_type_hints",
     "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
     "site", "dataclasses._create_fn", "multiprocessing.util", "subprocess._fork_exec",
+    "numpy.ctypeslib",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}
 # ...and these are refused as attributes of anything (``os.sys``, ``print.__self__.eval``).
-_BANNED_AS_ATTRIBUTE = {"sys", "builtins", "__builtins__", "importlib", "ctypes", "gc", "inspect",
+_BANNED_AS_ATTRIBUTE = {"sys", "builtins", "__builtins__", "importlib", "ctypes", "ctypeslib", "gc", "inspect",
                         "marshal", "pickle", "runpy", "__import__", "eval", "exec", "codeop",
                         "pkgutil", "pydoc", "lazy_loader"}
 # What students may use from IPython: the display helpers.
@@ -72,6 +73,8 @@ SHELL_ATTRIBUTES = (
     "set_custom_exc", "set_hook", "builtin_trap", "safe_execfile", "safe_execfile_ipy",
     "safe_run_module", "run_ast_nodes", "runcode", "run_cell_async", "find_magic",
     "find_line_magic", "find_cell_magic",
+    # IPython's event callbacks run student code inside the grader's own executes.
+    "events",
 )
 _SHELL_COMMANDS = {"system", "system_piped", "system_raw", "getoutput"}
 # Runners whose constant string argument is checked: (position of the code, is it an IPython cell).

@@ -141,7 +141,11 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 # Only cells, the installation, the venv and the release's own helper
                 # files run: a module the student wrote to disk is never imported.
                 raise self[9]("code from a file the grader did not provide")
-            if event in self[21] or event.startswith("ctypes."):
+            if event.startswith("ctypes."):
+                # Native calls could fork without the at-fork callback, or rewrite the
+                # guard in memory: none is needed once the guard is in.
+                raise self[9]("native calls are not allowed in a graded notebook")
+            if event in self[21]:
                 # In the kernel itself, once the plan exists, no process may start
                 # but by fork (whose child the at-fork callback arms): a program
                 # started any other way would run unarmed while the cases run.

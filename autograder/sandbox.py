@@ -95,6 +95,7 @@ class Limits:
     # The ipc folder holds a connection file and five sockets: anything more is abuse.
     ipc_bytes: int = 1024**2
     ipc_inodes: int = 64
+    tmp_inodes: int = 16384
     # Kernel uids are claimed from [uid_base, uid_base + uid_count); none may be in /etc/passwd.
     uid_base: int = 2_000_000_000
     uid_count: int = 1 << 24
@@ -479,15 +480,17 @@ class KernelBox:
         # reaches the host's disk, and unmounting removes it whatever its shape.
         self._mount_capped(self.answers, self.limits.answers_bytes, self.limits.answers_inodes)
         self._mount_capped(self.ipc, self.limits.ipc_bytes, self.limits.ipc_inodes)
+        if self.drops_root:
+            self._mount_capped(self.tmp, self.limits.tmp_bytes, self.limits.tmp_inodes, mode="1777")
 
-    def _mount_capped(self, folder: Path, size: int, inodes: int) -> None:
+    def _mount_capped(self, folder: Path, size: int, inodes: int, mode: str = "0700") -> None:
         folder.mkdir(parents=True, exist_ok=True)
         if not self.drops_root:
             return  # not root: a plain folder, with no size or inode cap
         if _is_mount(folder):
             self._unmount(folder)  # left mounted by a grader that died
         options = (f"size={size},nr_inodes={inodes},"
-                   f"mode=0700,uid={self.uid},gid={self.uid},nosuid,nodev,noexec")
+                   f"mode={mode},uid={self.uid},gid={self.uid},nosuid,nodev,noexec")
         proc = subprocess.run([_tool("mount"), "-t", "tmpfs", "-o", options, f"{self.ident}-{folder.name}",
                                str(folder)], capture_output=True, text=True)
         if proc.returncode != 0:
@@ -503,6 +506,7 @@ class KernelBox:
     def _unmount_answers(self) -> None:
         self._unmount(self.answers)
         self._unmount(self.ipc)
+        self._unmount(self.tmp)
 
     def grant_kernel_files(self, connection_file: Path) -> None:
         """Make the connection file (written by the grader) the kernel uid's, 0600."""
@@ -642,7 +646,14 @@ class KernelBox:
         base = Path(os.path.realpath(self.python)).parent.parent  # the interpreter's prefix
         venv = self.python.parent.parent
         system = [(Path(p), True) for p in sorted({str(base), str(venv)})]
-        return [*system, (self.work, True), (self.inputs, True), (self.ipc, False), (self.answers, False)]
+        binds = [*system, (self.work, True), (self.inputs, True), (self.ipc, False), (self.answers, False)]
+        # As root, /tmp too is a capped tmpfs of ours, mounted noexec: nothing the student
+        # writes (a shared library) can be mapped executable. It is bound at /tmp.
+        return binds + ([(self.tmp, False)] if self.drops_root else [])
+
+    @property
+    def tmp(self) -> Path:
+        return self.root / "tmp"
 
     def _stage(self, index: int) -> Path:
         return STAGE / str(index)
@@ -660,15 +671,23 @@ class KernelBox:
         for name in PROC_READ_ONLY:
             if Path("/proc", name).exists():
                 args += ["--ro-bind", f"/proc/{name}", f"/proc/{name}"]
-        args += ["--dev", "/dev", "--size", str(self.limits.tmp_bytes), "--tmpfs", "/tmp"]
+        # bwrap's /dev is a tmpfs the kernel's uid owns: read-only, so that nothing can be
+        # written there (the device nodes in it still work).
+        args += ["--dev", "/dev", "--remount-ro", "/dev"]
+        binds = list(enumerate(self._binds()))
+        if not self.drops_root:
+            args += ["--size", str(self.limits.tmp_bytes), "--tmpfs", "/tmp"]
+        # /tmp first: later binds under /tmp (a course in a temporary folder) go on top of it.
+        binds.sort(key=lambda item: item[1][0] != self.tmp)
         if Path("/etc/fonts").is_dir():
             args += ["--ro-bind", "/etc/fonts", "/etc/fonts"]
         for name in ETC_FILES:
             if Path("/etc", name).exists():
                 args += ["--ro-bind", f"/etc/{name}", f"/etc/{name}"]
-        for index, (path, read_only) in enumerate(self._binds()):
+        for index, (path, read_only) in binds:
             source = self._stage(index) if self.drops_root else path
-            args += ["--ro-bind" if read_only else "--bind", str(source), str(path)]
+            target = "/tmp" if path == self.tmp else str(path)
+            args += ["--ro-bind" if read_only else "--bind", str(source), target]
         # The sandbox's own root (a tmpfs holding the mount points) is read-only too.
         args += ["--remount-ro", "/", "--chdir", str(self.work)]
         if seccomp_fd is not None:

@@ -511,3 +511,17 @@ def test_the_answers_folder_is_capped(kernels, tmp_path):
     capped = inside.run(FILL.format(folder=str(inside.box.answers), mib_per_file=mib_per_file, files=files))
     assert "BYTES ENOSPC" in capped
     assert "INODES ENOSPC" in capped
+
+
+def test_every_writable_mount_in_the_box_is_noexec(kernels):
+    # A shared library written by the student could otherwise be mapped executable
+    # (loaded without ctypes, as an extension module).
+    code = ("import os\nfor line in open('/proc/self/mounts'):\n"
+            "    dev, where, kind, options = line.split()[:4]\n"
+            "    if 'rw' in options.split(',') and os.path.isdir(where):  # device nodes hold no files\n"
+            "        print('RW', where, 'noexec' in options.split(','))")
+    outside, inside = ok_inside_and_outside(kernels, code)
+    assert "RW / False" in outside  # positive control: the host's root is writable and exec
+    writable = [line.split() for line in inside.splitlines() if line.startswith("RW ")]
+    assert {"/tmp"} <= {w[1] for w in writable}
+    assert all(w[2] == "True" for w in writable), writable
