@@ -46,7 +46,7 @@ ALWAYS_BANNED = (
     "cProfile", "profile", "trace", "unittest.mock", "logging.config", "typing.get_type_hints",
     "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
     "site", "dataclasses._create_fn", "multiprocessing.util", "subprocess._fork_exec",
-    "numpy.ctypeslib",
+    "numpy.ctypeslib", "os.memfd_create", "mmap",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}

@@ -145,6 +145,14 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 # Native calls could fork without the at-fork callback, or rewrite the
                 # guard in memory: none is needed once the guard is in.
                 raise self[9]("native calls are not allowed in a graded notebook")
+            if event == "open":
+                # Writing /proc/self/mem rewrites even read-only, executable memory.
+                path = args[0]
+                if self[18](path) is self[20]:
+                    path = path.decode("latin-1")
+                if (self[18](path) is self[19] and "/proc" in path and self[18](args[2]) is self[22]
+                        and args[2] & 3):
+                    raise self[9]("no process memory may be written")
             if event in self[21]:
                 # In the kernel itself, once the plan exists, no process may start
                 # but by fork (whose child the at-fork callback arms): a program

@@ -155,6 +155,9 @@ BLOCKED_SYSCALLS = (
     "swapoff", "open_by_handle_at", "lookup_dcookie", "acct", "quotactl", "quotactl_fd", "syslog",
     "settimeofday", "clock_settime", "sethostname", "setdomainname", "io_uring_setup", "io_uring_enter",
     "io_uring_register", "iopl", "ioperm", "vhangup",
+    # A memfd lives on the kernel's own shm mount, which is not noexec: a library
+    # written into one could be loaded. SysV shared memory can be attached executable.
+    "memfd_create", "memfd_secret", "shmat",
 )
 # From <asm/unistd_64.h> (x86_64) and <asm-generic/unistd.h> (aarch64); 0 = no such call.
 _NUMBERS = {  # name: (x86_64, aarch64)
@@ -171,6 +174,7 @@ _NUMBERS = {  # name: (x86_64, aarch64)
     "clock_settime": (227, 112), "sethostname": (170, 161), "setdomainname": (171, 162),
     "io_uring_setup": (425, 425), "io_uring_enter": (426, 426), "io_uring_register": (427, 427),
     "iopl": (172, 0), "ioperm": (173, 0), "vhangup": (153, 58), "clone": (56, 220), "clone3": (435, 435),
+    "memfd_create": (319, 279), "memfd_secret": (447, 447), "shmat": (30, 196),
 }
 # machine: (AUDIT_ARCH_*, column in _NUMBERS)
 ARCHES = {"x86_64": (0xC000003E, 0), "amd64": (0xC000003E, 0), "aarch64": (0xC00000B7, 1), "arm64": (0xC00000B7, 1)}

@@ -291,7 +291,9 @@ def test_writing_process_memory_ends_a_collection_process(guarded):
     code = ("import os\ndef _poke(image, *, levels=256):\n"
             "    fd = os.open('/proc/self/mem', os.O_RDWR)\n    os.close(fd)\n    return image\n")
     assert "ERROR" not in guarded.run(code)
-    assert "ERROR" not in guarded.run("import os\nos.close(os.open('/proc/self/mem', os.O_RDWR))")  # the kernel itself may
+    # The kernel itself may read its memory, never write it.
+    assert "ERROR" not in guarded.run("import os\nos.close(os.open('/proc/self/mem', os.O_RDONLY))")
+    assert "ERROR PermissionError" in guarded.run("import os\nos.close(os.open('/proc/self/mem', os.O_RDWR))")
     status, _ = collect(guarded, "_poke", HIST_BANNED)
     assert status == 117
 

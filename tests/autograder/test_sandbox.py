@@ -525,3 +525,12 @@ def test_every_writable_mount_in_the_box_is_noexec(kernels):
     writable = [line.split() for line in inside.splitlines() if line.startswith("RW ")]
     assert {"/tmp"} <= {w[1] for w in writable}
     assert all(w[2] == "True" for w in writable), writable
+
+
+def test_no_memfd_can_hold_a_library(kernels):
+    # A memfd is not on a noexec mount: a library written there could be loaded.
+    code = ("import os\ntry:\n    os.close(os.memfd_create('x'))\n    print('MEMFD')\n"
+            "except OSError as exc:\n    print('REFUSED', exc.errno)")
+    outside, inside = ok_inside_and_outside(kernels, code)
+    assert "MEMFD" in outside
+    assert "REFUSED 1" in inside  # EPERM
