@@ -46,7 +46,8 @@ ALWAYS_BANNED = (
     "cProfile", "profile", "trace", "unittest.mock", "logging.config", "typing.get_type_hints",
     "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
     "site", "dataclasses._create_fn", "multiprocessing.util", "subprocess._fork_exec",
-    "numpy.ctypeslib", "os.memfd_create", "mmap",
+    "numpy.ctypeslib", "os.memfd_create", "mmap", "_ctypes", "_testcapi", "_testinternalcapi",
+    "_xxsubinterpreters", "cffi",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}

@@ -145,6 +145,10 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 # Native calls could fork without the at-fork callback, or rewrite the
                 # guard in memory: none is needed once the guard is in.
                 raise self[9]("native calls are not allowed in a graded notebook")
+            if event == "import" and self[18](args[0]) is self[19] and args[0].partition(".")[0] in self[24]:
+                # CPython's own test and subinterpreter modules poke memory or run code
+                # in an interpreter without this hook.
+                raise self[9]("this module is not allowed in a graded notebook")
             if event == "open":
                 # Writing /proc/self/mem rewrites even read-only, executable memory.
                 path = args[0]
@@ -173,6 +177,9 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 status = 117
         elif event == "sys.setprofile":
             if self[6]() is not None:
+                status = 117
+        elif event == "import":
+            if self[18](args[0]) is self[19] and args[0].partition(".")[0] in self[24]:
                 status = 117
         elif event == "open":
             # /proc/self/mem (or another process's) open for writing would let the
@@ -487,7 +494,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
         "os.spawn", "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers",
         "gc.get_referents", "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load",
         "pickle.find_class", "object.__setattr__", "exec", "compile", "_thread.start_new_thread",
-        "function.__new__", "open",
+        "function.__new__", "open", "import",
     })
     # Refused everywhere: finding the guard's objects, or building a code object or
     # function by hand (a clone of a banned function's code would not be recognised).
@@ -502,6 +509,11 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
         "_thread.start_new_thread", "function.__new__",
     })
     code_type = type(_cvc_install_guard.__code__)
+    forbidden_modules = frozenset({
+        "_ctypes", "_ctypes_test", "_testcapi", "_testinternalcapi", "_testbuffer", "_testclinic",
+        "_testimportmultiple", "_testmultiphase", "_xxsubinterpreters", "_xxinterpchannels", "_xxtestfuzz",
+        "_posixsubprocess", "_interpreters", "_interpchannels", "_interpqueues", "cffi", "_cffi_backend",
+    })
     # Files whose code may run: the installation, cells, the release's helpers, and
     # the cell this guard came in (named before cells were renamed).
     allowed_files = (trusted + ("<", "/cvc-cells/", _cvc_install_guard.__code__.co_filename)
@@ -509,7 +521,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
     hook_state = (watched, posix._exit, posix.write, posix.getpid, posix.getppid, posix.stat,
                   sys.getprofile, int(parent_pid), str(plan_path), PermissionError, gc_events,
                   kill_events, trusted, posix.open, posix.read, posix.close, posix.O_RDONLY, code_type,
-                  type, str, bytes, spawn_events, int, allowed_files)
+                  type, str, bytes, spawn_events, int, allowed_files, forbidden_modules)
     thread_starts = frozenset({_thread.start_new_thread})
     import signal
     import time

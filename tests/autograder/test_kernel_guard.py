@@ -309,3 +309,10 @@ def test_a_module_the_student_wrote_is_never_imported(guarded, tmp_path):
     assert "ERROR" not in guarded.run("import colorsys")
 
 
+
+
+def test_cpython_test_and_subinterpreter_modules_are_refused(guarded):
+    # A subinterpreter has none of this guard's hooks; _testcapi pokes memory.
+    for module in ("_xxsubinterpreters", "_testcapi", "_testinternalcapi"):
+        assert "ERROR PermissionError" in guarded.run(f"import {module}"), module
+    assert "ERROR" not in guarded.run("import colorsys")  # positive control: other modules import
