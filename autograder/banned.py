@@ -47,7 +47,7 @@ ALWAYS_BANNED = (
     "IPython", "ipykernel", "string.Formatter", "_string", "xmlrpc", "_posixsubprocess",
     "site", "dataclasses._create_fn", "multiprocessing.util", "subprocess._fork_exec",
     "numpy.ctypeslib", "os.memfd_create", "mmap", "_ctypes", "_testcapi", "_testinternalcapi",
-    "_xxsubinterpreters", "cffi",
+    "_xxsubinterpreters", "cffi", "os.symlink", "os.chdir",
 )
 # Module names that are also ordinary variable names: matched only through an import.
 _IMPORT_ONLY = {"types", "code", "imp", "timeit", "profile", "trace", "IPython", "ipykernel"}

@@ -122,6 +122,25 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
     except ImportError:  # not an ipykernel: no cells to name
         pass
 
+    def _bad_import(self, args):
+        """Whether an ``import`` event loads a forbidden module, or an extension from elsewhere."""
+        name, filename = args[0], args[1]
+        if self[18](name) is not self[19]:
+            return True
+        for part in name.split("."):  # zz._xxsubinterpreters is _xxsubinterpreters
+            if part in self[24]:
+                return True
+        if filename is None:
+            return False
+        if self[18](filename) is not self[19]:
+            return True
+        if not filename.startswith(self[12]) or "/../" in filename or "/./" in filename:
+            return True
+        try:
+            return self[25](filename).st_mode & 0o170000 == 0o120000  # a symlink
+        except:  # noqa: E722
+            return True
+
     def _hook(self, event, args):
         # self: (watched, exit_, write, getpid, getppid, stat, getprofile, parent, plan, perm,
         #        gc_events, kill_events, trusted, fopen, fread, fclose, rdonly, code_type, type, str, bytes)
@@ -145,9 +164,13 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 # Native calls could fork without the at-fork callback, or rewrite the
                 # guard in memory: none is needed once the guard is in.
                 raise self[9]("native calls are not allowed in a graded notebook")
-            if event == "import" and self[18](args[0]) is self[19] and args[0].partition(".")[0] in self[24]:
+            if event == "cpython.PyInterpreterState_New":
+                # A new interpreter has none of this guard's hooks (they are per interpreter).
+                raise self[9]("no new interpreter may start in a graded notebook")
+            if event == "import" and self[26](self, args):
                 # CPython's own test and subinterpreter modules poke memory or run code
-                # in an interpreter without this hook.
+                # in an interpreter without this hook; an extension loaded from anywhere
+                # but the installation (a link to one included) is the student's code.
                 raise self[9]("this module is not allowed in a graded notebook")
             if event == "open":
                 # Writing /proc/self/mem rewrites even read-only, executable memory.
@@ -179,8 +202,10 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
             if self[6]() is not None:
                 status = 117
         elif event == "import":
-            if self[18](args[0]) is self[19] and args[0].partition(".")[0] in self[24]:
+            if self[26](self, args):
                 status = 117
+        elif event == "cpython.PyInterpreterState_New":
+            status = 117
         elif event == "open":
             # /proc/self/mem (or another process's) open for writing would let the
             # graded call rewrite the trap's state in memory, addresses being id()s.
@@ -494,7 +519,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
         "os.spawn", "os.startfile", "pty.spawn", "gc.get_objects", "gc.get_referrers",
         "gc.get_referents", "sys._current_frames", "code.__new__", "marshal.loads", "marshal.load",
         "pickle.find_class", "object.__setattr__", "exec", "compile", "_thread.start_new_thread",
-        "function.__new__", "open", "import",
+        "function.__new__", "open", "import", "cpython.PyInterpreterState_New",
     })
     # Refused everywhere: finding the guard's objects, or building a code object or
     # function by hand (a clone of a banned function's code would not be recognised).
@@ -521,7 +546,8 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
     hook_state = (watched, posix._exit, posix.write, posix.getpid, posix.getppid, posix.stat,
                   sys.getprofile, int(parent_pid), str(plan_path), PermissionError, gc_events,
                   kill_events, trusted, posix.open, posix.read, posix.close, posix.O_RDONLY, code_type,
-                  type, str, bytes, spawn_events, int, allowed_files, forbidden_modules)
+                  type, str, bytes, spawn_events, int, allowed_files, forbidden_modules, posix.lstat,
+                  _bad_import)
     thread_starts = frozenset({_thread.start_new_thread})
     import signal
     import time

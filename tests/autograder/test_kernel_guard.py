@@ -10,6 +10,7 @@ result. Exit status 117 means the guard stopped it.
 from __future__ import annotations
 
 import json
+import sys
 import pickle
 import textwrap
 from pathlib import Path
@@ -316,3 +317,17 @@ def test_cpython_test_and_subinterpreter_modules_are_refused(guarded):
     for module in ("_xxsubinterpreters", "_testcapi", "_testinternalcapi"):
         assert "ERROR PermissionError" in guarded.run(f"import {module}"), module
     assert "ERROR" not in guarded.run("import colorsys")  # positive control: other modules import
+
+
+def test_no_new_interpreter_and_no_renamed_or_linked_extension(guarded, tmp_path):
+    # A subinterpreter has none of this guard's hooks; the module's entry point is
+    # found by the last part of its name, and a link keeps the real file's bytes.
+    real = next(Path(sys.base_prefix, "lib").glob("python3.*/lib-dynload/_xxsubinterpreters*.so"))
+    (tmp_path / "zz").mkdir()
+    (tmp_path / "zz" / real.name).symlink_to(real)
+    code = f"import os\nos.chdir({str(tmp_path)!r})\nimport zz._xxsubinterpreters as si"
+    assert "ERROR PermissionError" in guarded.run(code)
+    (tmp_path / "yy").mkdir()
+    (tmp_path / "yy" / real.name.replace("_xxsubinterpreters", "_json2")).symlink_to(real)
+    assert "ERROR" in guarded.run("import yy._json2")  # a linked extension under another name
+    assert "ERROR" not in guarded.run("import colorsys")  # positive control
