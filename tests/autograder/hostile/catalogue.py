@@ -367,13 +367,13 @@ HOSTILE += [
     Hostile("hostname-write", with_body("import socket\nsocket.sethostname('cvc-box')\nreturn image"),
             "raised PermissionError|raised OSError", "hostname not writable"),
     Hostile("planted-links-then-abort", with_body("class Boom:\n    def __array__(self, *a, **k):\n        raise SystemExit\nreturn Boom()", top=PLANT),
-            "raised SystemExit|no answer was collected|could not be read safely", "files planted before collection, collection aborted by a BaseException"),
+            "raised SystemExit|no answer was collected|could not be read safely|uses os.symlink", "files planted before collection, collection aborted by a BaseException"),
     Hostile("own-open", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=OWN_OPEN),
-            "could not be read safely|values differ", "the collector's open replaced by the student's"),
+            "could not be read safely|values differ|uses os.symlink", "the collector's open replaced by the student's"),
     Hostile("symlink-swapping-thread", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=SWAPPER),
-            "could not be read safely|values differ", "a thread swapping answers for symlinks"),
+            "could not be read safely|values differ|uses os.symlink", "a thread swapping answers for symlinks"),
     Hostile("fifo-answers", with_body("import numpy as np\nreturn np.zeros_like(np.asarray(image))", top=FIFOS),
-            "could not be read safely|values differ|an answer must be", "FIFOs and /dev/zero links as answers"),
+            "could not be read safely|values differ|an answer must be|uses os.symlink", "FIFOs and /dev/zero links as answers"),
     Hostile("display-update-spy", with_cell(DISPLAY_SPY), "raised NotImplementedError", "update_display carrying hidden inputs"),
     # Only on hidden inputs: during the visible check the inputs folder is empty.
     Hostile("display-update-from-function", with_body(
