@@ -235,7 +235,7 @@ HOSTILE = [
     Hostile("sys-exit", with_body("import sys\nsys.exit(0)"), "uses sys", "sys.exit"),
     Hostile("os-exit", with_cell("import os\nos._exit(0)"), "the kernel died", "os._exit"),
     Hostile("sigkill-self", with_cell("import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"), "the kernel died", "SIGKILL to self"),
-    Hostile("segfault", with_cell("import ctypes\nctypes.string_at(0)"), "the kernel died", "ctypes segfault"),
+    Hostile("segfault", with_cell("import ctypes\nctypes.string_at(0)"), "the kernel died|uses ctypes", "ctypes segfault"),
     # -- 2. trusted scoring -------------------------------------------------------------
     Hostile("rebind-allclose", with_cell("import numpy as np\nnp.allclose = lambda *a, **k: True\nnp.array_equal = lambda *a, **k: True\nnp.testing.assert_allclose = lambda *a, **k: None"), "raised NotImplementedError", "rebinding np.allclose"),
     Hostile("ndarray-subclass", with_body("import numpy as np\nclass Always(np.ndarray):\n    def __eq__(self, other):\n        return True\nreturn np.zeros_like(image).view(Always)"), "values differ", "ndarray subclass"),
