@@ -17,6 +17,7 @@ from autograder.paths import EXERCISES
 from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
 
 from ..conftest import run_autograder
+from .snapshot import assert_matches, verdicts
 
 pytestmark = pytest.mark.xdist_group("assignments")
 ASSIGNMENTS = assignments()
@@ -104,3 +105,11 @@ def test_each_exercise_has_a_mutant_passing_the_visible_check(assignment):
             mine = [m for m in mutants if m.grade_id == spec.solution_id]
             assert mine, f"{spec.solution_id} has no mutant"
             assert any(m.passes_visible for m in mine) or spec.solution_id in excused, spec.solution_id
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_reference_release_and_mutant_verdicts_match_the_snapshot(graded, assignment):
+    course, _ = graded
+    students = [p.parent.name for p in course.root.glob(f"submitted/*/{assignment}")
+                if p.parent.name.startswith(("ref-", "release-", "mut-"))]
+    assert_matches(f"assignment-{assignment}", verdicts(course, assignment, students))

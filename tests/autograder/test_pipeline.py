@@ -13,6 +13,7 @@ from autograder.sample_class import cell_by_id, solved_notebook, write_submissio
 from autograder.scan import hidden_answer_secrets, reference_windows, scan
 
 from ..conftest import run_autograder
+from .snapshot import assert_matches, verdicts
 
 pytestmark = pytest.mark.xdist_group("pipeline")
 ASSIGNMENT = "ch3-histeq"
@@ -149,3 +150,9 @@ def test_export_writes_nbgrader_csv(sample_class, tmp_path):
 @pytest.mark.parametrize("command", ["build", "release", "grade", "feedback", "export", "sample-class"])
 def test_every_command_has_help(command):
     assert "usage" in run_autograder(command, "--help").stdout
+
+
+def test_sample_class_verdicts_match_the_snapshot(sample_class):
+    students = ["perfect", "blank", "mutant", "mutant-test-edited", "mutant-test-deleted",
+                "infinite-loop", "invalid-json"]
+    assert_matches("sample-class", verdicts(sample_class, ASSIGNMENT, students))

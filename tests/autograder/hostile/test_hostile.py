@@ -12,6 +12,7 @@ from autograder.grade import result_of
 from autograder.sample_class import write_submission
 
 from ...conftest import run_autograder
+from ..snapshot import assert_matches, verdicts
 from .catalogue import ASSIGNMENT, CAPS, HONEST, HOSTILE, MARKER, NOTEBOOK, TARGET, stub
 
 pytestmark = pytest.mark.xdist_group("hostile")
@@ -193,3 +194,15 @@ def recorded_in(course, assignment, student):
     text = [r for nb in data.values() for r in nb["reasons"]]
     text += [c["message"] for nb in data.values() for t in nb["tests"].values() for c in t["cases"]]
     return "\n".join(text)
+
+
+def test_hostile_verdicts_match_the_snapshot(batch):
+    course, digests, _ = batch
+    assert_matches("hostile", verdicts(course, ASSIGNMENT, [*digests, "x-missing-notebook"]))
+
+
+def test_filter_hostile_verdicts_match_the_snapshot(filter_batch):
+    from .catalogue import FILTER_ASSIGNMENT
+
+    students = [p.parent.name for p in filter_batch.root.glob(f"submitted/f-*/{FILTER_ASSIGNMENT}")]
+    assert_matches("filter-hostile", verdicts(filter_batch, FILTER_ASSIGNMENT, students))
