@@ -7,7 +7,10 @@ import warnings
 import sys
 from pathlib import Path
 
-from . import build, export, feedback, grade, release, report, sample_class
+from autograder.authoring import build, release
+from autograder.grading import grade
+from autograder.qa import sample_class
+from autograder.reporting import export, feedback, report
 
 COMMANDS = [build, release, grade, feedback, export, report, sample_class]
 

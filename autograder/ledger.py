@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .paths import Course
+from autograder.paths import Course
 
 
 def _load(path: Path) -> dict:

@@ -11,12 +11,12 @@ from nbconvert.preprocessors import ClearMetadataPreprocessor
 from nbgrader import preprocessors as nbp
 from traitlets.config import Config
 
-from .formgrader_safety import NeutraliseActiveContent
-from .kernel import StudentExecute
-from .late import PerDayPenalty
-from .paths import Course
-from .preprocessors import RebuildFromRelease, ReplayExecuted, StubClearSolutions
-from .scoring import TrustedScoring
+from autograder.grading.formgrader_safety import NeutraliseActiveContent
+from autograder.grading.kernel import StudentExecute
+from autograder.grading.late import PerDayPenalty
+from autograder.paths import Course
+from autograder.grading.sanitise import RebuildFromRelease, ReplayExecuted, StubClearSolutions
+from autograder.grading.scoring import TrustedScoring
 
 COURSE_ID = "cv-companion"
 
@@ -67,7 +67,7 @@ SANITIZE_STAGES = [
 # test cell's points on the trusted side, then let nbgrader save them.
 EXECUTE_STAGES = [StudentExecute, TrustedScoring]
 # Last, once the grades are saved: make what formgrader will show inert (its formgrade
-# template renders markdown without clean_html; see autograder/formgrader_safety.py).
+# template renders markdown without clean_html; see autograder/grading/formgrader_safety.py).
 SAVE_STAGES = [
     nbp.IgnorePattern, ClearMetadataPreprocessor, nbp.LimitOutput, nbp.SaveAutoGrades,
     nbp.AssignLatePenalties, nbp.CheckCellMetadata, NeutraliseActiveContent,
@@ -87,7 +87,7 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     # formgrader renders submissions with nbconvert: never let a student's HTML or
     # <script> run in the instructor's session.
     c.HTMLExporter.sanitize_html = True
-    # Late work: the due date is in the gradebook; see autograder/late.py.
+    # Late work: the due date is in the gradebook; see autograder/grading/late.py.
     c.AssignLatePenalties.plugin_class = PerDayPenalty
     c.Autograde.sanitize_preprocessors = SANITIZE_STAGES
     c.Autograde.autograde_preprocessors = AUTOGRADE_STAGES

@@ -6,6 +6,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 EXERCISES = REPO / "exercises"
+# Code that runs inside the student's kernel: sent as source, never imported by the grader.
+IN_KERNEL = REPO / "autograder" / "in_kernel"
 STUDENT_PYTHON = REPO / ".venv-student" / "bin" / "python"
 DEFAULT_COURSE = REPO / "course"
 

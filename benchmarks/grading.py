@@ -20,12 +20,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from autograder.build import build_assignment
-from autograder.mutants import catalogue
+from autograder.authoring.build import build_assignment
+from autograder.qa.mutants import catalogue
 from autograder.nbconfig import COURSE_ID, write_config_file
 from autograder.paths import REPO, Course
-from autograder.release import release
-from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+from autograder.authoring.release import release
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
 
 from .harness import write_results
 

@@ -7,7 +7,7 @@ reference sums in float64 and rounds once.
 """
 import numpy as np
 
-from autograder.cases import Call
+from autograder.authoring.cases import Call
 from solutions.filtering import compose_kernels, convolve, correlate, gaussian_kernel
 
 # The literals of the hand-computed parts; the notebooks show the same values.

@@ -11,7 +11,7 @@ its mutants edit ``gaussian_kernel``/``gaussian_blur``, which the later
 ``compose_kernels`` cell does not redefine, and the ``_filter`` that cell
 redefines is the one ``compose_kernels``' mutants edit.
 """
-from autograder.mutants import Mutant
+from autograder.qa.mutants import Mutant
 
 MUTANTS = [
     # correlate

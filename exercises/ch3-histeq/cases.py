@@ -6,7 +6,7 @@ Only inputs live here; every expected value is computed by the reference in
 import numpy as np
 from skimage import data
 
-from autograder.cases import Call
+from autograder.authoring.cases import Call
 from solutions.intensity import equalization_table
 
 # The image of Part A. The notebook shows the same literal; a test keeps them equal.

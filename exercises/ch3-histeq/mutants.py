@@ -3,7 +3,7 @@
 Each must be rejected by the hidden cases. ``passes_visible`` marks the ones
 that also pass the notebook's visible check (caught by hidden cases only).
 """
-from autograder.mutants import Mutant
+from autograder.qa.mutants import Mutant
 
 MUTANTS = [
     Mutant("round-half-even", "equalize-histogram",

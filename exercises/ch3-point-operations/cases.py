@@ -7,7 +7,7 @@ Images are small (at most 64x64) so grading stays fast.
 import numpy as np
 from skimage import data
 
-from autograder.cases import Call
+from autograder.authoring.cases import Call
 from solutions.intensity import (_full_range_log_constant, global_cost, log_transform,
                                  neighbourhood_cost)
 

@@ -8,7 +8,7 @@ defines again (the inlined closures of one notebook share helpers, and the
 last definition wins): that is why quantize has a notebook of its own, apart
 from stretch_contrast, which calls it.
 """
-from autograder.mutants import Mutant
+from autograder.qa.mutants import Mutant
 
 MUTANTS = [
     # quantize

@@ -6,9 +6,9 @@ import contextlib
 import uuid
 from pathlib import Path
 
-from autograder.kernel import StudentKernelManager
+from autograder.grading.kernel import StudentKernelManager
 from autograder.paths import STUDENT_PYTHON
-from autograder.sandbox import KernelBox, Limits
+from autograder.grading.sandbox import KernelBox, Limits
 
 
 class Kernel:

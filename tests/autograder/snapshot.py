@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 
 from autograder import ledger
-from autograder.grade import result_of
+from autograder.grading.grade import result_of
 
 SNAPSHOTS = Path(__file__).parent / "snapshots"
 

@@ -9,12 +9,12 @@ import nbformat
 import pytest
 
 from autograder import ledger
-from autograder.build import assignments
-from autograder.exercise import build_notebook
-from autograder.grade import result_of
-from autograder.mutants import catalogue, no_visible_passing
+from autograder.authoring.build import assignments
+from autograder.authoring.exercise import build_notebook
+from autograder.grading.grade import result_of
+from autograder.qa.mutants import catalogue, no_visible_passing
 from autograder.paths import EXERCISES
-from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
 
 from ..conftest import run_autograder
 from .snapshot import assert_matches, verdicts

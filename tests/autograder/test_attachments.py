@@ -12,10 +12,10 @@ import nbformat
 import pytest
 
 from autograder import ledger
-from autograder.formgrader_safety import MAX_ATTACHMENT_BYTES, formgrader_html, safe_attachments
+from autograder.grading.formgrader_safety import MAX_ATTACHMENT_BYTES, formgrader_html, safe_attachments
 from autograder.paths import Course
-from autograder.preprocessors import rebuild
-from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+from autograder.grading.sanitise import rebuild
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
 
 from ..conftest import run_autograder
 

@@ -5,9 +5,11 @@ import json
 
 import pytest
 
-from autograder import banned, inline
-from autograder.banned import find_banned, find_banned_in_cells
-from autograder.sample_class import solved_notebook
+from autograder.grading import banned
+
+from autograder.authoring import inline
+from autograder.grading.banned import find_banned, find_banned_in_cells
+from autograder.qa.sample_class import solved_notebook
 
 HIST = ["np.histogram", "numpy.histogram", "skimage", "cv2"]
 FILTER = ["scipy.ndimage", "scipy.signal", "np.convolve", "numpy.convolve", "np.correlate", "numpy.correlate",

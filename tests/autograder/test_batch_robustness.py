@@ -17,12 +17,14 @@ from pathlib import Path
 import pytest
 from nbgrader.api import Gradebook, MissingEntry
 
-from autograder import grade, ledger
-from autograder.grade import (GRADER_FAILED, Submission, Unreadable, print_table, read_student_file,
+from autograder.grading import grade
+
+from autograder import ledger
+from autograder.grading.grade import (GRADER_FAILED, Submission, Unreadable, print_table, read_student_file,
                               read_timestamp, result_of, stage_files)
 from autograder.nbconfig import GradingSettings
 from autograder.paths import Course
-from autograder.sample_class import release_notebook, solved_notebook, write_submission
+from autograder.qa.sample_class import release_notebook, solved_notebook, write_submission
 
 from ..conftest import run_autograder
 

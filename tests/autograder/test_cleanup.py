@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from autograder.paths import STUDENT_PYTHON
-from autograder.sandbox import (CGROUP_ROOT, UID_CLAIMS, KernelBox, leftover_cgroups,
+from autograder.grading.sandbox import (CGROUP_ROOT, UID_CLAIMS, KernelBox, leftover_cgroups,
                                 remove_stale_cgroups)
 
 from .kernels import Kernel

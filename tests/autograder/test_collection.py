@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from autograder import ledger
-from autograder.kernel import StudentExecute
+from autograder.grading.kernel import StudentExecute
 from autograder.nbconfig import GradingSettings, make_config
 from autograder.paths import Course
-from autograder.preprocessors import RebuildFromRelease
-from autograder.sample_class import cell_by_id, release_notebook, solved_notebook
+from autograder.grading.sanitise import RebuildFromRelease
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook
 
 pytestmark = pytest.mark.xdist_group("collection")
 ASSIGNMENT = "ch3-histeq"

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from autograder import ledger
-from autograder.grade import result_of
+from autograder.grading.grade import result_of
 from autograder.paths import Course
-from autograder.sample_class import make as make_sample_class
-from autograder.scan import hidden_answer_secrets, squash, squash_text
+from autograder.qa.sample_class import make as make_sample_class
+from autograder.qa.scan import hidden_answer_secrets, squash, squash_text
 
 from ..conftest import run_autograder
 

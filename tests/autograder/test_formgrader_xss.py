@@ -15,10 +15,10 @@ import nbformat
 import pytest
 
 from autograder import ledger
-from autograder.formgrader_safety import formgrader_html, neutralise_markdown, neutralise_outputs, render_markdown
-from autograder.grade import result_of
+from autograder.grading.formgrader_safety import formgrader_html, neutralise_markdown, neutralise_outputs, render_markdown
+from autograder.grading.grade import result_of
 from autograder.paths import Course
-from autograder.sample_class import cell_by_id, solved_notebook, write_submission
+from autograder.qa.sample_class import cell_by_id, solved_notebook, write_submission
 
 from ..conftest import run_autograder
 

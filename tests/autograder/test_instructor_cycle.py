@@ -27,11 +27,11 @@ import nbformat
 import pytest
 from nbgrader.api import Gradebook
 
-from autograder.grade import result_of
-from autograder.late import due_date
+from autograder.grading.grade import result_of
+from autograder.grading.late import due_date
 from autograder.nbconfig import COURSE_ID
 from autograder.paths import Course
-from autograder.sample_class import release_notebook, solved_notebook, write_submission
+from autograder.qa.sample_class import release_notebook, solved_notebook, write_submission
 
 from ..conftest import PYTHON, run_autograder
 

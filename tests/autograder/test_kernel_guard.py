@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from autograder import exercise
+from autograder.authoring import exercise
 from autograder.paths import REPO
 from tests.autograder.kernels import kernel
 
-GUARD = (REPO / "autograder" / "kernel_guard.py").read_text()
+GUARD = (REPO / "autograder" / "in_kernel" / "guard.py").read_text()
 HIST_BANNED = ["np.histogram", "numpy.histogram", "skimage", "cv2"]
 
 SIMULATE = '''

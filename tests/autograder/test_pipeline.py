@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from autograder import ledger
-from autograder.grade import result_of
+from autograder.grading.grade import result_of
 from autograder.paths import EXERCISES, STUDENT_PYTHON
-from autograder.sample_class import cell_by_id, solved_notebook, write_submission
-from autograder.scan import hidden_answer_secrets, reference_windows, scan
+from autograder.qa.sample_class import cell_by_id, solved_notebook, write_submission
+from autograder.qa.scan import hidden_answer_secrets, reference_windows, scan
 
 from ..conftest import run_autograder
 from .snapshot import assert_matches, verdicts
@@ -132,7 +132,7 @@ def test_hidden_folders_are_not_released(released_course):
 
 
 def test_table_image_in_the_notebook_matches_the_cases():
-    from autograder.exercise import load_cases
+    from autograder.authoring.exercise import load_cases
 
     cases = load_cases(EXERCISES / ASSIGNMENT)
     text = (EXERCISES / ASSIGNMENT / f"{NOTEBOOK}.md").read_text()

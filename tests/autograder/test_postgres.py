@@ -22,7 +22,7 @@ import pytest
 from nbgrader.api import Gradebook
 from psycopg import sql
 
-from autograder.grade import result_of
+from autograder.grading.grade import result_of
 from autograder.paths import Course
 
 from ..conftest import run_autograder

@@ -19,7 +19,7 @@ def grade(course, *extra):
 
 @pytest.fixture
 def someone(released_course):
-    from autograder.sample_class import release_notebook, write_submission
+    from autograder.qa.sample_class import release_notebook, write_submission
 
     write_submission(released_course, "someone", "ch3-histeq", "histogram_equalisation",
                      release_notebook(released_course, "ch3-histeq", "histogram_equalisation"))

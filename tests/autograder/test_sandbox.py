@@ -357,7 +357,7 @@ print(subprocess.run([sys.executable, "-c", child], capture_output=True, text=Tr
 
 def harmless_calls():
     """Calls that fail early (or do nothing) when they reach the kernel, each with a distinct answer."""
-    from autograder.sandbox import syscall_numbers
+    from autograder.grading.sandbox import syscall_numbers
 
     nr = syscall_numbers()
     return {  # label: (nr, args, what an unfiltered root process gets)
@@ -390,7 +390,7 @@ def test_seccomp_blocks_what_a_notebook_never_needs(kernels):
 
 def test_every_blocked_syscall_gets_eperm_inside(kernels):
     # Inside only: with zero arguments some of these would do something to the host as root.
-    from autograder.sandbox import BLOCKED_SYSCALLS, syscall_numbers
+    from autograder.grading.sandbox import BLOCKED_SYSCALLS, syscall_numbers
 
     numbers = syscall_numbers()
     blocked = [(name, numbers[name], [0, 0, 0, 0, 0]) for name in BLOCKED_SYSCALLS if name in numbers]
@@ -420,7 +420,7 @@ def run_filter(program: bytes, nr: int, arch: int, arg0: int = 0) -> int:
 
 @pytest.mark.parametrize("machine", ["x86_64", "aarch64"])
 def test_the_filter_checks_the_architecture_and_clone_flags(machine):
-    from autograder.sandbox import ARCHES, RET_ALLOW, RET_ERRNO, RET_KILL_PROCESS, seccomp_program, syscall_numbers
+    from autograder.grading.sandbox import ARCHES, RET_ALLOW, RET_ERRNO, RET_KILL_PROCESS, seccomp_program, syscall_numbers
 
     program, numbers, arch = seccomp_program(machine), syscall_numbers(machine), ARCHES[machine][0]
     eperm, enosys = RET_ERRNO | 1, RET_ERRNO | 38
@@ -437,7 +437,7 @@ def test_the_filter_checks_the_architecture_and_clone_flags(machine):
 
 
 def test_no_filter_without_a_syscall_table():
-    from autograder.sandbox import SandboxUnavailable, seccomp_program
+    from autograder.grading.sandbox import SandboxUnavailable, seccomp_program
 
     with pytest.raises(SandboxUnavailable, match="no seccomp syscall table for the 'riscv64'"):
         seccomp_program("riscv64")
@@ -453,7 +453,7 @@ print("STARTED", busy.pid)
 
 
 def test_a_setsid_child_stays_in_the_kernels_cpu_group(kernels):
-    from autograder.sandbox import CGROUP_ROOT
+    from autograder.grading.sandbox import CGROUP_ROOT
 
     inside = kernels[1]
     cpu = inside.box._cgroup("cpu")

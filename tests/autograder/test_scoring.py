@@ -9,9 +9,9 @@ import os
 import numpy as np
 import pytest
 
-from autograder.answers import Answer, ReadLimits, read_collected
-from autograder.cases import write_expected
-from autograder.scoring import compare_array, judge_answer
+from autograder.formats.answers import Answer, ReadLimits, read_collected
+from autograder.authoring.cases import write_expected
+from autograder.grading.scoring import compare_array, judge_answer
 
 PLAN = [{"test": "t", "kind": "call", "cases": ["c00"]}]
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from autograder.paths import REPO, Course
-from autograder.scan import hidden_answer_secrets, scan
+from autograder.qa.scan import hidden_answer_secrets, scan
 
 from ..conftest import run_autograder
 from .wording import shared_runs

@@ -13,7 +13,7 @@ from typing import Callable
 
 import nbformat
 
-from autograder.sample_class import cell_by_id, release_notebook, solved_notebook
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook
 
 ASSIGNMENT = "ch3-histeq"
 NOTEBOOK = "histogram_equalisation"

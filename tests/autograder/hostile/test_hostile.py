@@ -8,8 +8,8 @@ import nbformat
 import pytest
 
 from autograder import ledger
-from autograder.grade import result_of
-from autograder.sample_class import write_submission
+from autograder.grading.grade import result_of
+from autograder.qa.sample_class import write_submission
 
 from ...conftest import run_autograder
 from ..snapshot import assert_matches, verdicts
@@ -57,7 +57,7 @@ ORPHANS: dict = {}  # cgroups without a live grader, before and after the batch
 
 def orphaned_cgroups():
     """``cvc-*`` cgroups whose grader process is gone (a live grader's own are not orphans)."""
-    from autograder.sandbox import _owner_alive, leftover_cgroups
+    from autograder.grading.sandbox import _owner_alive, leftover_cgroups
 
     return {g for g in leftover_cgroups() if _owner_alive(g) is not True}
 
@@ -139,7 +139,7 @@ def test_hidden_inputs_never_reach_a_feedback_page(batch):
 
 
 def test_every_verdict_is_in_the_grader_vocabulary(batch):
-    from autograder.scoring import in_vocabulary
+    from autograder.grading.scoring import in_vocabulary
 
     course, digests, _ = batch
     for student in digests:

@@ -6,10 +6,10 @@ import argparse
 from nbgrader.api import Gradebook
 from nbgrader.apps import NbGraderAPI
 
-from .build import assignments
-from .late import due_date
-from .nbconfig import COURSE_ID, GradingSettings, make_config
-from .paths import Course
+from autograder.authoring.build import assignments
+from autograder.grading.late import due_date
+from autograder.nbconfig import COURSE_ID, GradingSettings, make_config
+from autograder.paths import Course
 
 
 class ReleaseError(RuntimeError):

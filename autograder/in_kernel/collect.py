@@ -4,12 +4,12 @@ This file's source is sent to the kernel after every student cell has run
 (it is never imported by the trusted side, and it imports nothing of ours).
 
 The kernel's main thread forks a *collector*; the guard installed before the
-first student cell (``kernel_guard.py``) runs first in every forked child: in
+first student cell (``in_kernel/guard.py``) runs first in every forked child: in
 the collector it stops every other process of the box (the kernel itself with
 all the student's threads) and empties the answers folder, and in every
 collection process it arms the banned-function trap. The collector then
 forks one process per test, which calls the student's function on the hidden
-inputs and writes each case (see :mod:`autograder.answers` for the format).
+inputs and writes each case (see :mod:`autograder.formats.answers` for the format).
 A test whose process ends with status 117 (the guard's banned exit) gets a
 ``banned`` marker. Nothing here decides a grade: the trusted side reads the
 files with its own caps and compares them with expected values it alone has.

@@ -3,7 +3,7 @@
 This file's source is sent to the kernel right after it starts, before any
 student cell, and ``_cvc_install_guard(parent_pid, plan_path, answers_dir,
 whole_box)`` is called once
-(like ``kernel_collect.py`` it is never imported by the trusted side and it
+(like ``in_kernel/collect.py`` it is never imported by the trusted side and it
 imports nothing of ours). The call then removes its own name from the
 namespace. What it leaves behind cannot be removed or reached by name:
 
@@ -21,7 +21,7 @@ replaced (the hook refuses ``object.__setattr__`` of ``__code__``) and they
 have no defaults or closures.
 
 The collector. The first child the kernel forks once ``plan_path`` exists is
-the collector (``kernel_collect.py``). Before anything else runs in it, the
+the collector (``in_kernel/collect.py``). Before anything else runs in it, the
 callback waits until every unarmed process is stopped, then empties
 ``answers_dir``; only then is the trap armed. With ``whole_box`` (the
 sandbox), the grader freezes every process that existed when the plan

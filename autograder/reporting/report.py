@@ -18,9 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from . import ledger  # noqa: E402
-from .grade import result_of, students  # noqa: E402
-from .paths import Course  # noqa: E402
+from autograder import ledger  # noqa: E402
+from autograder.grading.grade import result_of, students  # noqa: E402
+from autograder.paths import Course  # noqa: E402
 
 # Recorded reasons, sorted into the kinds an instructor looks for first.
 KINDS = [

@@ -1,7 +1,7 @@
 """The answers folder: what the collection step writes and how the trusted side reads it.
 
-This module owns the format between ``kernel_collect.py`` (inside the box) and
-:mod:`autograder.scoring` (outside)::
+This module owns the format between ``in_kernel/collect.py`` (inside the box) and
+:mod:`autograder.grading.scoring` (outside)::
 
     <answers>/done                          written last by the collector
     <answers>/<test id>/banned              the test's calls used a banned function

@@ -8,13 +8,13 @@ from pathlib import Path
 
 import nbformat
 
-from . import nbconfig
-from .cases import write_call_inputs, write_expected
-from .exercise import build_notebook
-from .paths import EXERCISES, Course
+from autograder import nbconfig
+from autograder.authoring.cases import write_call_inputs, write_expected
+from autograder.authoring.exercise import build_notebook
+from autograder.paths import EXERCISES, IN_KERNEL, Course
 
 STUDENT_FILES = {
-    "cvc_checks.py": Path(__file__).with_name("student_checks.py"),
+    "cvc_checks.py": IN_KERNEL / "cvc_checks.py",
     "requirements.txt": EXERCISES / "requirements.txt",
 }
 

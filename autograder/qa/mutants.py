@@ -4,7 +4,7 @@ from __future__ import annotations
 import importlib.util
 from dataclasses import dataclass
 
-from .paths import EXERCISES
+from autograder.paths import EXERCISES
 
 
 @dataclass(frozen=True)

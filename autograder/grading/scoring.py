@@ -6,7 +6,7 @@ Runs in the instructor's process after ``StudentExecute`` and before nbgrader's
 ``execute_result`` holding the partial score otherwise.
 
 The answers come from ``resources["cvc_answers"]``, read by
-:mod:`autograder.answers` before the kernel's box was removed. Verdicts use a
+:mod:`autograder.formats.answers` before the kernel's box was removed. Verdicts use a
 closed vocabulary (``VERDICT_PATTERNS``): never a hidden input, an expected
 value, the student's exception text, or anything the student's answer controls
 freely (its shape, its count of wrong values, dtype field names, class names).
@@ -24,10 +24,10 @@ from nbformat.v4 import new_output
 from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Unicode
 
-from . import ledger
-from .answers import Answer
-from .banned import find_banned_in_cells
-from .paths import Course
+from autograder import ledger
+from autograder.formats.answers import Answer
+from autograder.grading.banned import find_banned_in_cells
+from autograder.paths import Course
 
 
 @dataclass

@@ -18,7 +18,7 @@ from datetime import datetime, timezone
 from nbgrader.plugins.latesubmission import LateSubmissionPlugin
 from traitlets import Float
 
-from .paths import EXERCISES
+from autograder.paths import EXERCISES
 
 
 class PerDayPenalty(LateSubmissionPlugin):

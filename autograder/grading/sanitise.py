@@ -14,9 +14,9 @@ import nbformat
 from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
 from traitlets import Unicode
 
-from . import ledger
-from .formgrader_safety import safe_attachments
-from .paths import Course
+from autograder import ledger
+from autograder.grading.formgrader_safety import safe_attachments
+from autograder.paths import Course
 
 
 class StubClearSolutions(ClearSolutions):

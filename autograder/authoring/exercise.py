@@ -24,8 +24,10 @@ from types import ModuleType
 import jupytext
 import nbformat
 
-from . import banned, inline
-from .cases import Call, rng_for
+from autograder.grading import banned
+
+from autograder.authoring import inline
+from autograder.authoring.cases import Call, rng_for
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 

@@ -12,8 +12,8 @@ import shutil
 
 import nbformat
 
-from .mutants import catalogue
-from .paths import Course
+from autograder.qa.mutants import catalogue
+from autograder.paths import Course
 
 SAMPLE_ASSIGNMENT = "ch3-histeq"
 

@@ -2,11 +2,11 @@
 
 ``StudentKernelManager`` starts ipykernel from the *student* venv (which has
 neither ``solutions`` nor ``autograder``) with a scrubbed environment, inside
-the sandbox of :mod:`autograder.sandbox` unless told not to. ``StudentExecute``
+the sandbox of :mod:`autograder.grading.sandbox` unless told not to. ``StudentExecute``
 is nbgrader's ``Execute`` plus: wall-clock limits per cell and per notebook,
 an output-size cap, timeouts and dead or unresponsive kernels recorded as
 reasons (never a crash of the batch), and, after the last student cell, the
-collection step (``kernel_collect.py``) whose output is thrown away.
+collection step (``in_kernel/collect.py``) whose output is thrown away.
 """
 from __future__ import annotations
 
@@ -28,14 +28,14 @@ from nbformat.v4 import new_code_cell, new_output
 from nbgrader.preprocessors import Execute
 from traitlets import Any, Bool, Float, Integer, Unicode
 
-from . import answers as answer_files
-from . import ledger
-from .paths import STUDENT_PYTHON, Course
-from .sandbox import SECCOMP_SYSCALL, KernelBox, Limits, no_exec_program
+from autograder.formats import answers as answer_files
+from autograder import ledger
+from autograder.paths import IN_KERNEL, STUDENT_PYTHON, Course
+from autograder.grading.sandbox import SECCOMP_SYSCALL, KernelBox, Limits, no_exec_program
 
-COLLECTOR = Path(__file__).with_name("kernel_collect.py").read_text()
+COLLECTOR = (IN_KERNEL / "collect.py").read_text()
 # Sent before the first student cell; it cannot be undone by what runs after it.
-GUARD_FILE = Path(__file__).with_name("kernel_guard.py")
+GUARD_FILE = IN_KERNEL / "guard.py"
 PLAN_NAME = "plan.json"
 # Written by the grader once every unarmed process of the box is frozen.
 FROZEN_NAME = "frozen"
@@ -269,7 +269,7 @@ class StudentExecute(Execute):
         return False
 
     def _install_guard(self) -> None:
-        """The in-kernel guard, before any student cell (see ``kernel_guard.py``)."""
+        """The in-kernel guard, before any student cell (see ``in_kernel/guard.py``)."""
         if not GUARD_FILE.exists():
             return
         # whole_box: inside the box's PID namespace the collector may stop every other

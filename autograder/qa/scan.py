@@ -17,7 +17,7 @@ import tokenize
 from dataclasses import dataclass
 from pathlib import Path
 
-from .paths import REPO
+from autograder.paths import REPO
 
 _TAG = re.compile(r"<[^>]+>")
 

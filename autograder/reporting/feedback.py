@@ -17,8 +17,8 @@ import html
 import nbformat
 from nbgrader.api import Gradebook, MissingEntry
 
-from . import ledger
-from .paths import Course
+from autograder import ledger
+from autograder.paths import Course
 
 STYLE = """
 body { font-family: system-ui, sans-serif; max-width: 52rem; margin: 2rem auto; line-height: 1.45; }

@@ -42,10 +42,10 @@ from nbgrader.apps import NbGraderAPI
 from nbgrader.utils import parse_utc
 from tqdm import tqdm
 
-from . import ledger
-from .nbconfig import EXECUTE_STAGES, REPLAY_STAGES, SANITIZE_STAGES, GradingSettings, make_config
-from .paths import Course
-from .sandbox import SandboxUnavailable, check_available
+from autograder import ledger
+from autograder.nbconfig import EXECUTE_STAGES, REPLAY_STAGES, SANITIZE_STAGES, GradingSettings, make_config
+from autograder.paths import Course
+from autograder.grading.sandbox import SandboxUnavailable, check_available
 
 MAX_NOTEBOOK_BYTES = 20 * 1024 * 1024
 MAX_CELLS = 2000

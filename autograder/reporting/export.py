@@ -7,7 +7,7 @@ from pathlib import Path
 from nbgrader.api import Gradebook
 from nbgrader.plugins.export import CsvExportPlugin
 
-from .paths import Course
+from autograder.paths import Course
 
 
 def export_csv(course: Course, destination: Path, db_url: str | None = None) -> Path:

@@ -36,8 +36,8 @@ from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Integer, Unicode
 from turbohtml.clean import OnDisallowed, Policy, sanitize_report
 
-from . import ledger
-from .paths import Course
+from autograder import ledger
+from autograder.paths import Course
 
 IMAGE_TYPES = ("image/png", "image/jpeg", "image/gif")
 # What the classic/formgrade templates render inertly: text is escaped, images are <img src=data:...>.

@@ -1,0 +1,1 @@
+"""Authoring: MyST exercises and the reference -> nbgrader source, hidden cases and release."""

@@ -1,0 +1,1 @@
+"""Reporting: feedback for students, the report for instructors, the grade export."""
