@@ -14,6 +14,7 @@ from traitlets.config import Config
 from autograder.grading.formgrader_safety import NeutraliseActiveContent
 from autograder.grading.kernel import StudentExecute
 from autograder.grading.late import PerDayPenalty
+from autograder.grading.stock_autograde import GradeThroughPipeline
 from autograder.paths import Course
 from autograder.grading.sanitise import RebuildFromRelease, ReplayExecuted, StubClearSolutions
 from autograder.grading.scoring import TrustedScoring
@@ -64,19 +65,23 @@ SANITIZE_STAGES = [
 ]
 
 # Autograde: run in the student venv and collect answers, then decide every
-# test cell's points on the trusted side, then let nbgrader save them.
+# test cell's points on the trusted side.
 EXECUTE_STAGES = [StudentExecute, TrustedScoring]
-# Last, once the grades are saved: make what formgrader will show inert (its formgrade
-# template renders markdown without clean_html; see autograder/grading/formgrader_safety.py).
+# Then make what formgrader will show inert (its formgrade template renders
+# markdown without clean_html; see autograder/grading/formgrader_safety.py).
+INERT_STAGES = [NeutraliseActiveContent]
+# Last, in the one process that writes the gradebook: nbgrader saves the grades.
 SAVE_STAGES = [
     nbp.IgnorePattern, ClearMetadataPreprocessor, nbp.LimitOutput, nbp.SaveAutoGrades,
-    nbp.AssignLatePenalties, nbp.CheckCellMetadata, NeutraliseActiveContent,
+    nbp.AssignLatePenalties, nbp.CheckCellMetadata,
 ]
-# One process per submission (formgrader's "autograde" button uses this list).
-AUTOGRADE_STAGES = EXECUTE_STAGES + SAVE_STAGES
-# `grade --jobs N`: kernels run in parallel workers (EXECUTE_STAGES), then one
-# process replays their results and is the only one to write the gradebook.
+# `grade`: kernels run in parallel workers (SANITIZE + EXECUTE + INERT), then one
+# process replays their notebooks and is the only one to write the gradebook.
 REPLAY_STAGES = [ReplayExecuted] + SAVE_STAGES
+# Formgrader's autograde button and stock `nbgrader autograde`: the same pipeline,
+# run as `grade` (see autograder/grading/stock_autograde.py).
+STOCK_AUTOGRADE_SANITIZE = [GradeThroughPipeline]
+STOCK_AUTOGRADE_STAGES: list = []
 
 
 def configure(c: Config, course: Course, settings: GradingSettings = GradingSettings()) -> Config:
@@ -89,8 +94,8 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.HTMLExporter.sanitize_html = True
     # Late work: the due date is in the gradebook; see autograder/grading/late.py.
     c.AssignLatePenalties.plugin_class = PerDayPenalty
-    c.Autograde.sanitize_preprocessors = SANITIZE_STAGES
-    c.Autograde.autograde_preprocessors = AUTOGRADE_STAGES
+    c.Autograde.sanitize_preprocessors = STOCK_AUTOGRADE_SANITIZE
+    c.Autograde.autograde_preprocessors = STOCK_AUTOGRADE_STAGES
     if settings.db_url:
         c.CourseDirectory.db_url = settings.db_url
     c.StudentExecute.timeout = settings.cell_timeout
@@ -103,7 +108,7 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.StudentExecute.file_bytes = settings.file_bytes
     c.StudentExecute.max_output_bytes = settings.max_output_bytes
     for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease", "ReplayExecuted",
-                 "NeutraliseActiveContent"):
+                 "GradeThroughPipeline"):
         c[name].course_root = str(course.root)
     return c
 

@@ -2,14 +2,13 @@
 from __future__ import annotations
 
 import argparse
-import json
 import shutil
-from pathlib import Path
 
 import nbformat
 
 from autograder import nbconfig
-from autograder.authoring.cases import write_call_inputs, write_expected
+from autograder.formats.hidden import (CaseRef, Manifest, TestEntry, expected_folder, inputs_folder, write_call_inputs,
+                                       write_expected, write_manifest)
 from autograder.authoring.exercise import build_notebook
 from autograder.paths import EXERCISES, IN_KERNEL, Course
 
@@ -25,25 +24,25 @@ def assignments() -> list[str]:
 
 
 def write_hidden(course: Course, assignment: str, built) -> None:
-    """Hidden inputs and expected outputs, in two separate folders."""
+    """Hidden inputs and expected outputs, in two separate folders, and the manifest."""
     root = course.hidden(assignment, built.name)
     shutil.rmtree(root, ignore_errors=True)
-    manifest = {"notebook": built.name, "tests": {}}
+    tests = {}
     for spec in built.tests:
-        entry = {"solution": spec.solution_id, "points": spec.points, "kind": spec.kind,
-                 "function": spec.function, "banned": spec.banned, "cases": []}
+        cases = []
         for i, (case, value) in enumerate(zip(spec.cases, spec.expected)):
             if spec.kind == "call":
                 case_id, label = f"c{i:02d}", case.label
-                write_call_inputs(root / "inputs" / spec.test_id, case_id, case)
-                write_expected(root / "expected" / spec.test_id / case_id, value,
+                write_call_inputs(inputs_folder(root) / spec.test_id, case_id, case.args, case.kwargs)
+                write_expected(expected_folder(root, spec.test_id, case_id), value,
                                exact_dtype=case.exact_dtype, rtol=case.rtol, atol=case.atol)
             else:
                 case_id, label = case, f"the value of {case}"
-                write_expected(root / "expected" / spec.test_id / case_id, value, exact_dtype=False)
-            entry["cases"].append({"id": case_id, "label": label})
-        manifest["tests"][spec.test_id] = entry
-    (root / "manifest.json").write_text(json.dumps(manifest, indent=1))
+                write_expected(expected_folder(root, spec.test_id, case_id), value, exact_dtype=False)
+            cases.append(CaseRef(case_id, label))
+        tests[spec.test_id] = TestEntry(spec.solution_id, spec.points, spec.kind, spec.function,
+                                        list(spec.banned), cases)
+    write_manifest(root, Manifest(built.name, tests))
 
 
 def build_assignment(course: Course, assignment: str) -> list[str]:

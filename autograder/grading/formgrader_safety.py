@@ -8,9 +8,10 @@ strip_files_prefix`` with no ``clean_html``, whatever
 ``HTMLExporter.sanitize_html`` says, and mistune passes raw HTML and
 ``javascript:`` links through: a written answer holding ``<script>`` runs in
 the instructor's session. So the notebook itself is made inert before nbgrader
-writes it (``NeutraliseActiveContent`` is the last of ``SAVE_STAGES``); that
-holds for our ``grade``, for formgrader's own "autograde" button and for any
-renderer of the autograded file, not only for one template.
+writes it (``NeutraliseActiveContent`` is ``INERT_STAGES``, the last stage of each
+grading worker); that holds for our ``grade``, for formgrader's own "autograde"
+button (which runs ``grade``) and for any renderer of the autograded file, not
+only for one template.
 
 - A markdown cell is rendered exactly as formgrader renders it and the result
   is checked with a whitelist sanitiser (nbconvert's own, ``turbohtml``). A
@@ -33,10 +34,10 @@ import urllib.parse
 from nbconvert.exporters import HTMLExporter
 from nbconvert.filters import strip_files_prefix
 from nbgrader.preprocessors import NbGraderPreprocessor
-from traitlets import Integer, Unicode
+from traitlets import Integer
 from turbohtml.clean import OnDisallowed, Policy, sanitize_report
 
-from autograder import ledger
+from autograder.formats.record import Kind, NotebookRecord
 from autograder.paths import Course
 
 IMAGE_TYPES = ("image/png", "image/jpeg", "image/gif")
@@ -201,7 +202,6 @@ def safe_attachments(attachments, max_bytes: int = MAX_ATTACHMENT_BYTES,
 class NeutraliseActiveContent(NbGraderPreprocessor):
     """Strip active HTML from markdown, outputs and attachments before the autograded notebook is written."""
 
-    course_root = Unicode("", help="The course directory, where the reasons are recorded.").tag(config=True)
     max_attachment_bytes = Integer(MAX_ATTACHMENT_BYTES, help="Largest attachment image kept, in bytes.").tag(config=True)
 
     def preprocess(self, nb, resources):
@@ -229,11 +229,9 @@ class NeutraliseActiveContent(NbGraderPreprocessor):
                 # A raw cell marked text/html is pasted into nbconvert's HTML as it is.
                 cell.metadata.pop("raw_mimetype", None)
                 cell.metadata.pop("format", None)
-        info = resources.get("nbgrader", {})
-        if reasons and self.course_root and info.get("student"):
-            course = Course.at(self.course_root)
-            for reason in reasons:
-                ledger.add_reason(course, info["assignment"], info["student"], info["notebook"], reason)
+        record = resources.setdefault("cvc_record", NotebookRecord())
+        for reason in reasons:
+            record.add(Kind.ACTIVE_CONTENT, reason)
         return nb, resources
 
 

@@ -42,8 +42,10 @@ from nbgrader.apps import NbGraderAPI
 from nbgrader.utils import parse_utc
 from tqdm import tqdm
 
-from autograder import ledger
-from autograder.nbconfig import EXECUTE_STAGES, REPLAY_STAGES, SANITIZE_STAGES, GradingSettings, make_config
+from autograder.formats import record as records
+from autograder.formats.record import WHOLE_SUBMISSION, GradingRecord, Kind
+from autograder.nbconfig import (EXECUTE_STAGES, INERT_STAGES, REPLAY_STAGES, SANITIZE_STAGES, GradingSettings,
+                                 make_config)
 from autograder.paths import Course
 from autograder.grading.sandbox import SandboxUnavailable, check_available
 
@@ -59,9 +61,14 @@ class Submission:
     settings: GradingSettings = field(default_factory=GradingSettings)
     max_bytes: int = MAX_NOTEBOOK_BYTES
     max_cells: int = MAX_CELLS
+    record: GradingRecord = None  # what grading found; filled by the stages, written once
 
-    def reason(self, notebook: str, text: str) -> None:
-        ledger.add_reason(self.course, self.assignment, self.student, notebook, text)
+    def __post_init__(self):
+        if self.record is None:
+            self.record = GradingRecord(self.assignment, self.student)
+
+    def reason(self, notebook: str, kind: Kind, text: str) -> None:
+        self.record.add(notebook, kind, text)
 
 
 @dataclass
@@ -220,7 +227,7 @@ def stage_timestamp(sub: Submission, dir_fd: int, dst: Path, now: datetime) -> N
         except Unreadable as exc:
             moment, problem = now, str(exc)
     if problem:
-        sub.reason("*", f"timestamp.txt {problem}: graded as handed in when the grader copied it "
+        sub.reason(WHOLE_SUBMISSION, Kind.TIMESTAMP, f"timestamp.txt {problem}: graded as handed in when the grader copied it "
                         f"({moment:%Y-%m-%d %H:%M} UTC)")
     (dst / "timestamp.txt").write_text(f"{moment:{TIMESTAMP_FORMAT}}")
 
@@ -245,21 +252,22 @@ def stage_files(sub: Submission) -> None:
             os.close(student_fd)
     except Unreadable as exc:
         for name in expected:
-            sub.reason(name, f"the submission folder {exc}: graded as the blank release")
+            sub.reason(name, Kind.UNREADABLE, f"the submission folder {exc}: graded as the blank release")
             shutil.copy(sub.course.release(sub.assignment) / f"{name}.ipynb", dst / f"{name}.ipynb")
         return
     try:
         present = set(os.listdir(dir_fd))
         for extra in sorted({n[:-6] for n in present if n.endswith(".ipynb")} - set(expected)):
-            sub.reason(extra, f"extra notebook {extra}.ipynb was ignored")
+            sub.reason(extra, Kind.MISSING, f"extra notebook {extra}.ipynb was ignored")
         for name in expected:
             try:
                 raw = read_student_file(dir_fd, f"{name}.ipynb", sub.max_bytes)
                 problem = notebook_problem_in(raw, sub.max_cells)
             except Unreadable as exc:
                 problem = f"the notebook {exc}"
+            raw_read = problem is None or str(problem) != "the notebook is missing"
             if problem:
-                sub.reason(name, f"{problem}: graded as the blank release")
+                sub.reason(name, Kind.UNREADABLE if raw_read else Kind.MISSING, f"{problem}: graded as the blank release")
                 shutil.copy(sub.course.release(sub.assignment) / f"{name}.ipynb", dst / f"{name}.ipynb")
             else:
                 (dst / f"{name}.ipynb").write_bytes(raw)
@@ -269,10 +277,12 @@ def stage_files(sub: Submission) -> None:
 
 
 def _resources(sub: Submission, notebook: str, path) -> dict:
+    """nbgrader's resources for one notebook, with the record the stages add to."""
     db_url = sub.settings.db_url or sub.course.db_url
     return {"unique_key": notebook, "metadata": {"path": str(path)},
             "nbgrader": {"student": sub.student, "assignment": sub.assignment,
-                         "notebook": notebook, "db_url": db_url}}
+                         "notebook": notebook, "db_url": db_url},
+            "cvc_record": sub.record.notebook(notebook)}
 
 
 def execute_and_score(sub: Submission) -> None:
@@ -288,7 +298,7 @@ def execute_and_score(sub: Submission) -> None:
     shutil.copytree(staged, work, ignore=shutil.ignore_patterns("*.ipynb", "timestamp.txt"))
     shutil.copytree(sub.course.source(sub.assignment), work, dirs_exist_ok=True,
                     ignore=shutil.ignore_patterns("*.ipynb"))
-    stages = [cls(config=config) for cls in SANITIZE_STAGES + EXECUTE_STAGES]
+    stages = [cls(config=config) for cls in SANITIZE_STAGES + EXECUTE_STAGES + INERT_STAGES]
     for name in release_notebooks(sub.course, sub.assignment):
         nb = nbformat.read(staged / f"{name}.ipynb", as_version=4)
         resources = _resources(sub, name, work)
@@ -306,6 +316,10 @@ def save_grades(sub: Submission) -> None:
     # notebook whole, so nbgrader's own sanitising pass has nothing left to do.
     config.Autograde.sanitize_preprocessors = []
     config.Autograde.autograde_preprocessors = REPLAY_STAGES
+    missing = [n for n in release_notebooks(sub.course, sub.assignment)
+               if not (sub.course.executed(sub.student, sub.assignment) / f"{n}.ipynb").exists()]
+    if missing:
+        raise GradingError(f"the executed notebooks {missing} are missing")
     api = NbGraderAPI(config=config)
     result = api.autograde(sub.assignment, sub.student, force=True, create=True)
     if not result["success"]:
@@ -320,17 +334,21 @@ STAGES = WORKER_STAGES + WRITER_STAGES
 GRADER_FAILED = "the grader failed on this submission (no score was saved); see the log"
 
 
-def run_worker_stages(sub: Submission) -> str | None:
-    """Run the parallel stages of one submission; return None, or the grader's own failure."""
-    ledger.reset(sub.course, sub.assignment, sub.student)
+def run_worker_stages(sub: Submission) -> tuple[str | None, GradingRecord]:
+    """Run the parallel stages of one submission.
+
+    Returns the grader's own failure (None: none) and the submission's record,
+    which travels back to the writer process (a worker never writes it).
+    """
+    sub.record = GradingRecord(sub.assignment, sub.student)
     try:
         for stage in WORKER_STAGES:
             stage(sub)
     except Exception:  # a grader fault for this one submission must not stop the batch
         detail = traceback.format_exc(limit=3)
-        sub.reason("*", GRADER_FAILED)
-        return detail
-    return None
+        sub.reason(WHOLE_SUBMISSION, Kind.GRADER, GRADER_FAILED)
+        return detail, sub.record
+    return None, sub.record
 
 
 def _in_gradebook(sub: Submission) -> bool:
@@ -359,7 +377,7 @@ def run_writer_stages(sub: Submission) -> str | None:
     try:
         existed = _in_gradebook(sub)
     except Exception:
-        sub.reason("*", GRADER_FAILED)
+        sub.reason(WHOLE_SUBMISSION, Kind.GRADER, GRADER_FAILED)
         return traceback.format_exc(limit=3)
     try:
         for stage in WRITER_STAGES:
@@ -370,14 +388,16 @@ def run_writer_stages(sub: Submission) -> str | None:
             _forget(sub, existed)
         except Exception:
             detail += "\nand its partial grades could not be removed:\n" + traceback.format_exc(limit=2)
-        sub.reason("*", GRADER_FAILED)
+        sub.reason(WHOLE_SUBMISSION, Kind.GRADER, GRADER_FAILED)
         return detail
     return None
 
 
-def _worker_died(sub: Submission, detail: str) -> str:
-    sub.reason("*", GRADER_FAILED)
-    return detail
+def _worker_died(sub: Submission, detail: str) -> tuple[str, GradingRecord]:
+    """What was found before the worker died is lost with it: only the failure is recorded."""
+    sub.record = GradingRecord(sub.assignment, sub.student)
+    sub.reason(WHOLE_SUBMISSION, Kind.GRADER, GRADER_FAILED)
+    return detail, sub.record
 
 
 def grade_all(course: Course, assignment: str, names: list[str], settings: GradingSettings,
@@ -395,12 +415,14 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
 
-    def done(name, failure):
+    def done(name, outcome):
         # This process is the gradebook's only writer; it saves each submission as
         # soon as its worker is done, while the other workers go on. Nothing is
         # saved for a submission its worker failed on: no zero the grader did not earn.
+        failure, subs[name].record = outcome
         if failure is None:
             failure = run_writer_stages(subs[name])
+        records.write(course, subs[name].record)
         failures[name] = failure
         bar.update(1)
         bar.set_postfix(failed=sum(v is not None for v in failures.values()))
@@ -418,20 +440,20 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
             for future in as_completed(futures):
                 name = futures[future]
                 try:
-                    failure = future.result()
+                    outcome = future.result()
                 except BrokenProcessPool:
                     again.append(name)
                     continue
                 except Exception:
-                    failure = _worker_died(subs[name], traceback.format_exc(limit=3))
-                done(name, failure)
+                    outcome = _worker_died(subs[name], traceback.format_exc(limit=3))
+                done(name, outcome)
         for name in sorted(again, key=names.index):
             with ProcessPoolExecutor(max_workers=1) as pool:
                 try:
-                    failure = pool.submit(run_worker_stages, subs[name]).result()
+                    outcome = pool.submit(run_worker_stages, subs[name]).result()
                 except Exception:
-                    failure = _worker_died(subs[name], "its grading process died:\n" + traceback.format_exc(limit=3))
-            done(name, failure)
+                    outcome = _worker_died(subs[name], "its grading process died:\n" + traceback.format_exc(limit=3))
+            done(name, outcome)
     bar.close()
     return failures
 
@@ -441,7 +463,7 @@ def students(course: Course, assignment: str) -> list[str]:
 
 
 def result_of(course: Course, assignment: str, student: str, db_url: str | None = None) -> StudentResult:
-    reasons = [r for nb in ledger.read(course, assignment, student)["notebooks"].values() for r in nb["reasons"]]
+    reasons = [r.text for r in records.read(course, assignment, student).reasons()]
     auto = auto_max = 0.0
     pending = 0
     with Gradebook(db_url or course.db_url) as gb:
@@ -465,9 +487,9 @@ def summarise(course: Course, assignment: str, student: str, result: StudentResu
         result.reasons.insert(0, result.reasons.pop(result.reasons.index(GRADER_FAILED)))
     if result.reasons:
         return result.reasons[0] + (f" (+{len(result.reasons) - 1} more)" if len(result.reasons) > 1 else "")
-    data = ledger.read(course, assignment, student)
-    failed = [f"{tid}: {t['passed']}/{t['total']} cases" for nb in data["notebooks"].values()
-              for tid, t in nb["tests"].items() if t["passed"] < t["total"]]
+    data = records.read(course, assignment, student)
+    failed = [f"{tid}: {t.passed}/{t.total} cases" for nb in data.notebooks.values()
+              for tid, t in nb.tests.items() if t.passed < t.total]
     return "; ".join(failed) if failed else "all cases passed"
 
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import platform
 import queue
-import shutil
 import subprocess
 import time
 import uuid
@@ -24,12 +23,13 @@ from jupyter_client.manager import AsyncKernelManager
 from jupyter_core.utils import run_sync
 from nbclient import NotebookClient
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
-from nbformat.v4 import new_code_cell, new_output
+from nbformat.v4 import new_output
 from nbgrader.preprocessors import Execute
 from traitlets import Any, Bool, Float, Integer, Unicode
 
 from autograder.formats import answers as answer_files
-from autograder import ledger
+from autograder.formats.hidden import inputs_folder, read_manifest
+from autograder.formats.record import Kind, NotebookRecord
 from autograder.paths import IN_KERNEL, STUDENT_PYTHON, Course
 from autograder.grading.sandbox import SECCOMP_SYSCALL, KernelBox, Limits, no_exec_program
 
@@ -95,27 +95,6 @@ class StudentKernelManager(AsyncKernelManager):
         return cmd, kw
 
 
-def collection_plan(manifest: dict) -> list[dict]:
-    """What the collection step asks for: functions with case ids, or variable names."""
-    plan = []
-    for test_id, entry in manifest["tests"].items():
-        item = {"test": test_id, "kind": entry["kind"], "cases": [c["id"] for c in entry["cases"]]}
-        if entry["kind"] == "call":
-            item["function"] = entry["function"]
-        plan.append(item)
-    return plan
-
-
-def guard_plan(manifest: dict) -> dict:
-    """What the in-kernel guard traps: each graded function's banned names."""
-    functions: dict[str, list[str]] = {}
-    for entry in manifest["tests"].values():
-        if entry["kind"] == "call" and entry.get("banned"):
-            functions.setdefault(entry["function"], [])
-            functions[entry["function"]] += [b for b in entry["banned"] if b not in functions[entry["function"]]]
-    return {"functions": functions}
-
-
 def message_bytes(msg: dict) -> int:
     """What one kernel message weighs: its content and its binary buffers (comms carry those)."""
     size = len(json.dumps(msg.get("content", {}), default=str))
@@ -164,14 +143,15 @@ class StudentExecute(Execute):
                     self._truncated = True
                     cell.outputs.append(new_output("stream", name="stdout",
                                                    text="\n[output truncated by the grader: too much output]\n"))
-                    ledger.add_reason(*self._where, "output was truncated: the notebook printed too much")
+                    self._record.add(Kind.LIMIT, "output was truncated: the notebook printed too much")
                 return None
         return super().process_message(msg, cell, cell_index)
 
     def preprocess(self, nb, resources=None, km=None):
         info = resources["nbgrader"]
         course = Course.at(self.course_root)
-        self._where = (course, info["assignment"], info["student"], info["notebook"])
+        # What went wrong is added to the notebook's grading record (see formats/record.py).
+        self._record = resources.setdefault("cvc_record", NotebookRecord())
         self._output_bytes, self._truncated, self._collecting, self._stopped = 0, False, False, False
         hidden = course.hidden(info["assignment"], info["notebook"])
         limits = Limits(memory_bytes=self.memory_bytes, pids=self.max_pids,
@@ -200,7 +180,7 @@ class StudentExecute(Execute):
             return
         self._stopped = True
         if self.box.oom_killed():
-            ledger.add_reason(*self._where, "the kernel hit its memory limit")
+            self._record.add(Kind.LIMIT, "the kernel hit its memory limit")
         self.box.kill_all()
 
     def _run(self, nb, resources, hidden):
@@ -215,8 +195,8 @@ class StudentExecute(Execute):
                     continue
                 remaining = self.notebook_timeout - (time.monotonic() - started)
                 if remaining <= 1:
-                    ledger.add_reason(*self._where, f"the notebook ran out of time ({self.notebook_timeout} s); "
-                                                    f"cells from {index + 1} on did not run")
+                    self._record.add(Kind.TIMEOUT, f"the notebook ran out of time ({self.notebook_timeout} s); "
+                                                  f"cells from {index + 1} on did not run")
                     break
                 self.timeout = int(min(cell_timeout, remaining))
                 began = time.monotonic()
@@ -224,7 +204,7 @@ class StudentExecute(Execute):
                 try:
                     self.preprocess_cell(cell, resources, index)
                 except DeadKernelError:
-                    ledger.add_reason(*self._where, f"the kernel died in cell {index + 1}; later cells did not run")
+                    self._record.add(Kind.KERNEL, f"the kernel died in cell {index + 1}; later cells did not run")
                     return
                 except CellTimeoutError:
                     # nbclient gives up waiting for output when the kernel stays busy after the interrupt.
@@ -232,11 +212,11 @@ class StudentExecute(Execute):
                 finally:
                     self.timeout = cell_timeout
                 if timed_out or time.monotonic() - began >= min(cell_timeout, remaining) - 0.5:
-                    ledger.add_reason(*self._where, f"cell {index + 1} timed out after {cell_timeout} s")
+                    self._record.add(Kind.TIMEOUT, f"cell {index + 1} timed out after {cell_timeout} s")
                     try:
                         self._check_responsive()
                     except KernelUnresponsive:
-                        ledger.add_reason(*self._where, "the kernel ignored the interrupt and was stopped")
+                        self._record.add(Kind.KERNEL, "the kernel ignored the interrupt and was stopped")
                         return
             self._collect(hidden)
 
@@ -319,21 +299,20 @@ class StudentExecute(Execute):
         return True
 
     def _collect(self, hidden: Path) -> None:
-        manifest_path = hidden / "manifest.json"
-        if not manifest_path.exists():
+        manifest = read_manifest(hidden)
+        if manifest is None:
             return
-        manifest = json.loads(manifest_path.read_text())
-        plan = collection_plan(manifest)
+        plan = manifest.collection_plan()
         # From here on nothing the kernel sends reaches the notebook.
         self._collecting = True
         # The plan comes first, with no hidden input yet: from now on every process
         # forked is armed (the guard's at-fork callback), and every process that
         # could be unarmed already exists: the kernel with the student's threads,
         # and whatever they started before.
-        (self.box.inputs / PLAN_NAME).write_text(json.dumps(guard_plan(manifest)))
+        (self.box.inputs / PLAN_NAME).write_text(json.dumps(manifest.guard_plan()))
         unarmed = self.box.processes() if self.sandbox else set()
-        if not self.sandbox and (hidden / "inputs").exists():
-            self.box.add_inputs(hidden / "inputs")  # trusted code only: nothing to hold
+        if not self.sandbox and inputs_folder(hidden).exists():
+            self.box.add_inputs(inputs_folder(hidden))  # trusted code only: nothing to hold
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
                   f"{str(self.box.answers)!r}, {self.case_seconds!r}, {bool(self.sandbox)!r})\n")
         cases = sum(len(item["cases"]) for item in plan)
@@ -343,14 +322,14 @@ class StudentExecute(Execute):
             if not self._hold_unarmed(unarmed, deadline):
                 # No collector was ever forked (the kernel ended, or never got to it):
                 # whatever is in the answers folder was written by unarmed code.
-                ledger.add_reason(*self._where, "the kernel ended before the hidden cases could run")
+                self._record.add(Kind.KERNEL, "the kernel ended before the hidden cases could run")
                 self.resources["cvc_answers"] = {}
                 return
             # Only armed processes run now. Nothing written before survives, and the
             # hidden inputs appear only after every unarmed process is frozen.
             answer_files.clear_folder(self.box.answers)
-            if (hidden / "inputs").exists():
-                self.box.add_inputs(hidden / "inputs")
+            if inputs_folder(hidden).exists():
+                self.box.add_inputs(inputs_folder(hidden))
             (self.box.inputs / FROZEN_NAME).write_text("")
         # The kernel is held, so no reply is awaited: the collector's final marker,
         # the kernel's death or the deadline ends the wait.
@@ -361,14 +340,14 @@ class StudentExecute(Execute):
                 break
             self._drain_iopub(0.05)
         else:
-            ledger.add_reason(*self._where, "the hidden cases ran out of time")
+            self._record.add(Kind.TIMEOUT, "the hidden cases ran out of time")
         if not answer_files.collection_done(self.box.answers) and not run_sync(self.km.is_alive)():
-            ledger.add_reason(*self._where, "the kernel died while the hidden cases ran")
+            self._record.add(Kind.KERNEL, "the kernel died while the hidden cases ran")
         if self.sandbox:
             # Nothing of the student's may run while the answers are read.
             self._stop_box()
         try:
             self.resources["cvc_answers"] = answer_files.read_collected(self.box.answers, plan)
         except Exception:  # noqa: BLE001 - whatever the kernel left, it is this submission's failure
-            ledger.add_reason(*self._where, "the answers could not be read safely")
+            self._record.add(Kind.ANSWERS, "the answers could not be read safely")
             self.resources["cvc_answers"] = {}

@@ -14,7 +14,7 @@ import nbformat
 from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
 from traitlets import Unicode
 
-from autograder import ledger
+from autograder.formats.record import Kind, NotebookRecord
 from autograder.grading.formgrader_safety import safe_attachments
 from autograder.paths import Course
 
@@ -42,7 +42,7 @@ def _keep_attachments(cell, theirs, reasons, where):
     if cell.cell_type not in ("markdown", "raw") or not theirs.get("attachments"):
         return
     kept, dropped = safe_attachments(theirs["attachments"])
-    reasons.extend(f"cell {where}: {reason}" for reason in dropped)
+    reasons.extend((Kind.ACTIVE_CONTENT, f"cell {where}: {reason}") for reason in dropped)
     if kept:
         cell.attachments = kept
 
@@ -64,6 +64,8 @@ IDENTITY_KEYS = ("grade", "solution", "locked", "points", "grade_id", "checksum"
 def rebuild(template, submitted):
     """Return (notebook, reasons): ``submitted`` merged into ``template``'s cells.
 
+    Each reason is a ``(Kind, text)`` pair (see :mod:`autograder.formats.record`).
+
     Each template cell is an anchor. A student's cell without a known grade id
     (their own scratch cell) stays just before the next anchor it preceded.
     Locked and test cells, their nbgrader metadata and the kernelspec always
@@ -81,15 +83,15 @@ def rebuild(template, submitted):
             first[gid] = cell
             before[gid], pending = pending, []
         elif gid in anchors:
-            reasons.append(f"cell {gid} appeared more than once: the copy was kept as an ungraded cell")
+            reasons.append((Kind.TAMPERED, f"cell {gid} appeared more than once: the copy was kept as an ungraded cell"))
             pending.append(_scratch(cell, reasons))
         else:
             pending.append(_scratch(cell, reasons))
     order = [gid for gid in (_grade_id(c) for c in template.cells) if gid in first]
     if [gid for gid in first] != order:
-        reasons.append("cells were reordered: the release's order was restored")
+        reasons.append((Kind.TAMPERED, "cells were reordered: the release's order was restored"))
     if submitted.metadata.get("kernelspec", {}).get("name") != template.metadata.get("kernelspec", {}).get("name"):
-        reasons.append("the kernelspec was changed: the release's was restored")
+        reasons.append((Kind.TAMPERED, "the kernelspec was changed: the release's was restored"))
     cells = []
     for tcell in template.cells:
         gid = _grade_id(tcell)
@@ -99,10 +101,10 @@ def rebuild(template, submitted):
         if mine is not None:
             theirs = mine.metadata.get("nbgrader", {})
             if any(theirs.get(k) != meta.get(k) for k in IDENTITY_KEYS if k in meta or k in theirs):
-                reasons.append(f"the nbgrader metadata of cell {gid} was changed: restored")
+                reasons.append((Kind.TAMPERED, f"the nbgrader metadata of cell {gid} was changed: restored"))
             if meta.get("grade") and mine.cell_type == "code" and any(
                     o.get("output_type") == "execute_result" for o in mine.get("outputs", [])):
-                reasons.append(f"pre-filled outputs of test cell {gid} were discarded")
+                reasons.append((Kind.TAMPERED, f"pre-filled outputs of test cell {gid} were discarded"))
         if meta.get("solution") and mine is not None and mine.cell_type == tcell.cell_type:
             cell = nbformat.from_dict(tcell)
             cell.source = mine.source
@@ -113,12 +115,12 @@ def rebuild(template, submitted):
             continue
         if meta.get("solution"):
             what = "was missing" if mine is None else "changed its cell type"
-            reasons.append(f"solution cell {gid} {what}: the stub was graded")
+            reasons.append((Kind.MISSING, f"solution cell {gid} {what}: the stub was graded"))
         elif mine is None and meta.get("grade"):
-            reasons.append(f"test cell {gid} was missing: re-inserted")
+            reasons.append((Kind.TAMPERED, f"test cell {gid} was missing: re-inserted"))
         elif mine is not None and (mine.source != tcell.source or mine.cell_type != tcell.cell_type):
             kind = "test" if meta.get("grade") else "locked"
-            reasons.append(f"{kind} cell {gid} was edited: restored")
+            reasons.append((Kind.TAMPERED, f"{kind} cell {gid} was edited: restored"))
         cells.append(nbformat.from_dict(tcell))
     cells.extend(pending)
     out = nbformat.from_dict(template)
@@ -137,33 +139,24 @@ class RebuildFromRelease(NbGraderPreprocessor):
         path = course.release(info["assignment"]) / f"{info['notebook']}.ipynb"
         template = nbformat.read(path, as_version=4)
         rebuilt, reasons = rebuild(template, nb)
-        for reason in reasons:
-            ledger.add_reason(course, info["assignment"], info["student"], info["notebook"], reason)
+        record = resources.setdefault("cvc_record", NotebookRecord())
+        for kind, text in reasons:
+            record.add(kind, text)
         return rebuilt, resources
 
 
 class ReplayExecuted(NbGraderPreprocessor):
-    """Take the notebook a grading worker sanitised, executed and scored.
+    """Take the notebook a grading worker sanitised, executed, scored and made inert.
 
     The worker ran the full sanitising stages, so nothing of the submitted file
-    is used here. If its notebook is missing, the release is graded instead
-    with an error output in every test cell: a test cell without outputs would
-    otherwise earn full marks.
+    is used here. ``grade`` checks that every executed notebook exists before
+    nbgrader is called: a missing one is the grader's own failure, never a score.
     """
 
-    course_root = Unicode("").tag(config=True)
+    course_root = Unicode("", help="The course directory (where grading/executed is).").tag(config=True)
 
     def preprocess(self, nb, resources):
         info = resources["nbgrader"]
         course = Course.at(self.course_root)
         path = course.executed(info["student"], info["assignment"]) / f"{info['notebook']}.ipynb"
-        if path.exists():
-            return nbformat.read(path, as_version=4), resources
-        ledger.add_reason(course, info["assignment"], info["student"], info["notebook"],
-                          "the notebook could not be executed: every test cell scores 0")
-        nb = nbformat.read(course.release(info["assignment"]) / f"{info['notebook']}.ipynb", as_version=4)
-        for cell in nb.cells:
-            if cell.cell_type == "code" and cell.metadata.get("nbgrader", {}).get("grade"):
-                cell.outputs = [nbformat.v4.new_output("error", ename="NotExecuted", evalue="not executed",
-                                                       traceback=["not executed"])]
-        return nb, resources
+        return nbformat.read(path, as_version=4), resources

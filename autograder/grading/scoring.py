@@ -14,9 +14,7 @@ freely (its shape, its count of wrong values, dtype field names, class names).
 from __future__ import annotations
 
 import builtins
-import json
 import re
-from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
@@ -24,18 +22,11 @@ from nbformat.v4 import new_output
 from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Unicode
 
-from autograder import ledger
 from autograder.formats.answers import Answer
+from autograder.formats.hidden import expected_folder, read_expected, read_manifest
+from autograder.formats.record import CaseResult, Kind, NotebookRecord, TestResult
 from autograder.grading.banned import find_banned_in_cells
 from autograder.paths import Course
-
-
-@dataclass
-class CaseVerdict:
-    case: str
-    label: str
-    passed: bool
-    message: str
 
 
 # Exception names that may be shown as they are; any other name could carry data.
@@ -75,10 +66,6 @@ VERDICT_PATTERNS = [re.compile(p) for p in (
 def in_vocabulary(message: str) -> bool:
     """Whether ``message`` is one of the grader's own verdicts."""
     return any(p.fullmatch(message) for p in VERDICT_PATTERNS)
-
-
-def _expected_parts(expected_dir: Path, count: int) -> list[np.ndarray]:
-    return [np.load(expected_dir / f"{i}.npy", allow_pickle=False) for i in range(count)]
 
 
 def _share(wrong: int, size: int) -> str:
@@ -126,7 +113,7 @@ def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol
 
 def judge_answer(answer: Answer, expected_dir: Path) -> str | None:
     """Compare one collected answer with its expected value; None means it passed."""
-    meta = json.loads((expected_dir / "meta.json").read_text())
+    expected = read_expected(expected_dir)
     status = answer.status
     if status == "banned":
         return BANNED
@@ -142,14 +129,13 @@ def judge_answer(answer: Answer, expected_dir: Path) -> str | None:
         return "the function or variable is not defined"
     if status != "ok":
         return UNSUPPORTED
-    if answer.structure != meta["structure"]:
-        return "returned a tuple" if meta["structure"] == "single" else "should return a tuple"
-    count = meta["parts"]
+    if answer.structure != expected.structure:
+        return "returned a tuple" if expected.structure == "single" else "should return a tuple"
+    count = len(expected.parts)
     if len(answer.parts) != count:
         return f"should return {count} items"
-    want = _expected_parts(expected_dir, count)
-    for i, (g, w) in enumerate(zip(answer.parts, want)):
-        problem = compare_array(g, w, exact_dtype=meta["exact_dtype"], rtol=meta["rtol"], atol=meta["atol"])
+    for i, (g, w) in enumerate(zip(answer.parts, expected.parts)):
+        problem = compare_array(g, w, exact_dtype=expected.exact_dtype, rtol=expected.rtol, atol=expected.atol)
         if problem:
             return (problem if count == 1 else f"item {i}: {problem}")[:MAX_MESSAGE]
     return None
@@ -176,55 +162,50 @@ class TrustedScoring(NbGraderPreprocessor):
     def preprocess(self, nb, resources):
         info = resources["nbgrader"]
         course = Course.at(self.course_root)
-        assignment, student, notebook = info["assignment"], info["student"], info["notebook"]
-        hidden = course.hidden(assignment, notebook)
-        manifest_path = hidden / "manifest.json"
-        if not manifest_path.exists():
+        hidden = course.hidden(info["assignment"], info["notebook"])
+        manifest = read_manifest(hidden)
+        if manifest is None:
             return nb, resources
-        manifest = json.loads(manifest_path.read_text())
-        # Read and checked by StudentExecute before its box was removed (answers.py).
+        record = resources.setdefault("cvc_record", NotebookRecord())
+        # Read and checked by StudentExecute before its box was removed (formats/answers.py).
         collected = resources.get("cvc_answers") or {}
         # Banned names are checked in every cell the student could write, not only the
         # solution cell: a scratch cell could otherwise redefine the function.
         written = [c.source for c in nb.cells
                    if c.cell_type == "code" and not c.metadata.get("nbgrader", {}).get("locked")]
-        tests = {}
         for cell in nb.cells:
             test_id = cell.metadata.get("nbgrader", {}).get("grade_id")
-            if test_id not in manifest["tests"]:
+            if test_id not in manifest.tests:
                 continue
-            entry = manifest["tests"][test_id]
-            violations = find_banned_in_cells(written, entry["banned"])
+            entry = manifest.tests[test_id]
+            violations = find_banned_in_cells(written, entry.banned)
             verdicts = []
-            for case in entry["cases"]:
+            for case in entry.cases:
                 if violations:
                     problem = "not run: the solution " + "; ".join(violations)
                 else:
-                    answer = collected.get(test_id, {}).get(case["id"], Answer("absent"))
-                    problem = judge_answer(answer, hidden / "expected" / test_id / case["id"])
-                verdicts.append(CaseVerdict(case["id"], case["label"], problem is None, problem or "passed"))
+                    answer = collected.get(test_id, {}).get(case.id, Answer("absent"))
+                    problem = judge_answer(answer, expected_folder(hidden, test_id, case.id))
+                verdicts.append(CaseResult(case.id, case.label, problem is None, problem or "passed"))
             if violations:
-                ledger.add_reason(course, assignment, student, notebook,
-                                  f"{entry['solution']}: " + "; ".join(violations))
+                record.add(Kind.BANNED, f"{entry.solution}: " + "; ".join(violations))
             elif any(v.message == BANNED for v in verdicts):
-                ledger.add_reason(course, assignment, student, notebook,
-                                  f"{entry['solution']}: the hidden cases were stopped at run time (a banned "
-                                  "function, a new program, or code from a file the student wrote)")
+                record.add(Kind.BANNED, f"{entry.solution}: the hidden cases were stopped at run time (a banned "
+                                        "function, a new program, or code from a file the student wrote)")
             passed = sum(v.passed for v in verdicts)
-            score = round(entry["points"] * passed / len(verdicts), 2)
-            # Whether the student's own run of the visible check raised: kept for
-            # feedback and for the mutant tests, never used for the score.
+            score = round(entry.points * passed / len(verdicts), 2)
+            # What the student's own run of the visible check printed, and whether it
+            # raised: kept for feedback and for the mutant tests, never used for the score.
+            visible = _visible_text(cell.outputs)
             visible_ok = not any(o.output_type == "error" for o in cell.outputs)
-            tests[test_id] = {"score": score, "max": entry["points"], "passed": passed,
-                              "total": len(verdicts), "visible_check_passed": visible_ok,
-                              "cases": [asdict(v) for v in verdicts]}
-            cell.outputs = self._verdict_outputs(cell.outputs, verdicts, score)
-        ledger.set_tests(course, assignment, student, notebook, tests)
+            record.tests[test_id] = TestResult(score, entry.points, passed, len(verdicts), visible_ok,
+                                               verdicts, visible if visible.strip() else "")
+            cell.outputs = self._verdict_outputs(visible, verdicts, score)
         return nb, resources
 
     @staticmethod
-    def _verdict_outputs(outputs, verdicts, score):
-        visible = _visible_text(outputs)
+    def _verdict_outputs(visible, verdicts, score):
+        # What formgrader shows the instructor in the test cell (feedback reads the record).
         report = [f"Graded on {len(verdicts)} cases: {sum(v.passed for v in verdicts)} passed."]
         report += [f"  {'ok  ' if v.passed else 'FAIL'} {v.label}: {v.message}" for v in verdicts]
         text = ("Your check printed:\n" + visible + "\n" if visible.strip() else "") + "\n".join(report) + "\n"

@@ -7,12 +7,12 @@ infinite loop, and a file that is not JSON.
 from __future__ import annotations
 
 import argparse
-import json
 import shutil
 
 import nbformat
 
 from autograder.qa.mutants import catalogue
+from autograder.formats.hidden import read_manifest
 from autograder.paths import Course
 
 SAMPLE_ASSIGNMENT = "ch3-histeq"
@@ -68,8 +68,8 @@ def make(course: Course, assignment: str = SAMPLE_ASSIGNMENT) -> list[str]:
         cell.source = mutant.apply(cell.source)
         return nb
 
-    manifest = json.loads((course.hidden(assignment, name) / "manifest.json").read_text())
-    test_id = next(t for t, e in manifest["tests"].items() if e["solution"] == mutant.grade_id)
+    manifest = read_manifest(course.hidden(assignment, name))
+    test_id = next(t for t, e in manifest.tests.items() if e.solution == mutant.grade_id)
     class_ = {}
     class_["perfect"] = solved_notebook(course, assignment, name)
     class_["blank"] = release_notebook(course, assignment, name)

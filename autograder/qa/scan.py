@@ -17,6 +17,7 @@ import tokenize
 from dataclasses import dataclass
 from pathlib import Path
 
+from autograder.formats.hidden import MANIFEST, expected_folder, read_expected, read_manifest
 from autograder.paths import REPO
 
 _TAG = re.compile(r"<[^>]+>")
@@ -105,16 +106,14 @@ def scan(roots, windows: dict[str, str] | None = None, secrets=()) -> list[Findi
 
 def hidden_answer_secrets(course) -> list[str]:
     """Squashed literals of the expected answers of numeric-answer exercises."""
-    import numpy as np
-
     secrets = []
-    for manifest in sorted(Path(course.root, "hidden").rglob("manifest.json")):
-        data = json.loads(manifest.read_text())
-        for test_id, entry in data["tests"].items():
-            if entry["kind"] != "answers":
+    for path in sorted(Path(course.root, "hidden").rglob(MANIFEST)):
+        manifest = read_manifest(path.parent)
+        for test_id, entry in manifest.tests.items():
+            if entry.kind != "answers":
                 continue
-            for case in entry["cases"]:
-                value = np.load(manifest.parent / "expected" / test_id / case["id"] / "0.npy")
+            for case in entry.cases:
+                value = read_expected(expected_folder(path.parent, test_id, case.id)).parts[0]
                 if value.size >= 4:
                     secrets.append(squash(repr(value.tolist())))
     return secrets

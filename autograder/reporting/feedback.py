@@ -2,8 +2,7 @@
 
 Written where nbgrader's exchange looks for feedback
 (``feedback/<student>/<assignment>/<notebook>.html``). A page shows the score
-of each exercise, what the student's own visible check printed (and any image
-it drew, which only ever shows visible cases), the trusted verdict of every
+of each exercise, what the student's own visible check printed, the trusted verdict of every
 hidden case in the grader's fixed words, the reasons recorded while grading,
 and hand grades once they exist. It never shows hidden source, a traceback
 from hidden code, or any hidden input or expected value: none of those are in
@@ -17,7 +16,8 @@ import html
 import nbformat
 from nbgrader.api import Gradebook, MissingEntry
 
-from autograder import ledger
+from autograder.formats import record as records
+from autograder.formats.record import WHOLE_SUBMISSION, NotebookRecord
 from autograder.paths import Course
 
 STYLE = """
@@ -45,21 +45,11 @@ def _grades(course: Course, assignment: str, student: str, notebook: str, db_url
         return grades
 
 
-def _student_outputs(cell) -> tuple[str, list[str]]:
-    """The text the student's check printed (before the grader's verdict) and its images."""
-    text, images = "", []
-    for out in cell.get("outputs", []):
-        if out.output_type == "stream" and out.name == "stdout" and out.text.startswith("Your check printed:\n"):
-            text = out.text[len("Your check printed:\n"):].split("\nGraded on ")[0]
-        if out.output_type == "display_data" and "image/png" in out.get("data", {}):
-            images.append(out.data["image/png"])
-    return text[-MAX_VISIBLE_CHARS:], images[:6]
-
-
 def render(course: Course, assignment: str, student: str, notebook: str, db_url=None) -> str:
-    record = ledger.read(course, assignment, student)["notebooks"]
-    mine = record.get(notebook, {"reasons": [], "tests": {}})
-    reasons = mine["reasons"] + record.get("*", {}).get("reasons", [])
+    record = records.read(course, assignment, student)
+    mine = record.notebooks.get(notebook, NotebookRecord())
+    whole = record.notebooks.get(WHOLE_SUBMISSION, NotebookRecord())
+    reasons = [r.text for r in mine.reasons + whole.reasons]
     grades = _grades(course, assignment, student, notebook, db_url)
     path = course.autograded(student, assignment) / f"{notebook}.ipynb"
     cells = {}
@@ -79,28 +69,25 @@ def render(course: Course, assignment: str, student: str, notebook: str, db_url=
     if reasons:
         parts.append("<h2>Notes from the grader</h2><ul>" + "".join(f"<li>{e(r)}</li>" for r in reasons) + "</ul>")
     parts.append("<h2>Exercises</h2><table><tr><th>exercise</th><th>score</th><th>hidden cases passed</th></tr>")
-    for test_id, test in mine["tests"].items():
-        parts.append(f"<tr><td>{e(test_id)}</td><td>{test['score']:g} / {test['max']:g}</td>"
-                     f"<td>{test['passed']} / {test['total']}</td></tr>")
+    for test_id, test in mine.tests.items():
+        parts.append(f"<tr><td>{e(test_id)}</td><td>{test.score:g} / {test.max:g}</td>"
+                     f"<td>{test.passed} / {test.total}</td></tr>")
     for gid, value in grades.items():
-        if gid.startswith("__") or gid in mine["tests"] or gid not in cells or cells[gid].cell_type != "markdown":
+        if gid.startswith("__") or gid in mine.tests or gid not in cells or cells[gid].cell_type != "markdown":
             continue
         score, maximum, pending = value
         shown = "to be graded by hand" if pending or score is None else f"{score:g} / {maximum:g}"
         parts.append(f"<tr><td>{e(gid)} (written)</td><td>{e(shown)}</td><td>—</td></tr>")
     parts.append("</table>")
-    for test_id, test in mine["tests"].items():
-        parts.append(f"<h2>{e(test_id)}: {test['score']:g} / {test['max']:g}</h2>")
-        visible, images = _student_outputs(cells.get(test_id, {}))
+    for test_id, test in mine.tests.items():
+        parts.append(f"<h2>{e(test_id)}: {test.score:g} / {test.max:g}</h2>")
+        visible = test.visible_output[-MAX_VISIBLE_CHARS:]
         if visible.strip():
             parts.append("<p>Your visible check printed:</p><pre>" + e(visible) + "</pre>")
-        for png in images:
-            parts.append(f"<img alt='An image your visible check drew: your result, the expected result and their difference' "
-                         f"src='data:image/png;base64,{png}' style='max-width:100%'>")
         parts.append("<table><tr><th>case</th><th>result</th></tr>")
-        for case in test["cases"]:
-            css = "ok" if case["passed"] else "fail"
-            parts.append(f"<tr><td>{e(case['label'])}</td><td class='{css}'>{e(case['message'])}</td></tr>")
+        for case in test.cases:
+            css = "ok" if case.passed else "fail"
+            parts.append(f"<tr><td>{e(case.label)}</td><td class='{css}'>{e(case.message)}</td></tr>")
         parts.append("</table>")
     comments = grades.get("__comments__", {})
     if comments:

@@ -18,21 +18,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from autograder import ledger  # noqa: E402
+from autograder.formats import record as records  # noqa: E402
+from autograder.formats.record import Kind  # noqa: E402
 from autograder.grading.grade import result_of, students  # noqa: E402
 from autograder.paths import Course  # noqa: E402
-
-# Recorded reasons, sorted into the kinds an instructor looks for first.
-KINDS = [
-    ("timeout", ("timed out", "ran out of time", "ignored the interrupt")),
-    ("kernel died", ("kernel died",)),
-    ("resource limit", ("memory limit", "output was truncated")),
-    ("banned name", ("uses ", "getattr with")),
-    ("tampering", ("was edited", "was missing", "appeared more than once", "reordered",
-                   "metadata", "kernelspec", "pre-filled", "changed its cell type")),
-    ("unreadable file", ("not valid", "nbformat", "larger than", "more than", "is missing", "extra notebook")),
-]
-
 
 @dataclass
 class Summary:
@@ -42,26 +31,19 @@ class Summary:
     kinds: Counter = field(default_factory=Counter)
 
 
-def kind_of(reason: str) -> str | None:
-    for kind, needles in KINDS:
-        if any(n in reason for n in needles):
-            return kind
-    return None
-
-
 def summarise(course: Course, assignment: str, names: list[str], db_url=None) -> Summary:
     s = Summary()
     for name in names:
         r = result_of(course, assignment, name, db_url)
         s.scores[name] = (r.auto_score, r.auto_max)
-        for notebook in ledger.read(course, assignment, name)["notebooks"].values():
-            for reason in notebook["reasons"]:
-                s.kinds[kind_of(reason) or "other"] += 1
-            for test_id, test in notebook["tests"].items():
-                s.exercises.setdefault(test_id, []).append((test["score"], test["max"], test["passed"] == test["total"]))
-                for case in test["cases"]:
-                    if not case["passed"]:
-                        s.messages[case["message"]] += 1
+        for notebook in records.read(course, assignment, name).notebooks.values():
+            for reason in notebook.reasons:
+                s.kinds[reason.kind.value] += 1
+            for test_id, test in notebook.tests.items():
+                s.exercises.setdefault(test_id, []).append((test.score, test.max, test.passed == test.total))
+                for case in test.cases:
+                    if not case.passed:
+                        s.messages[case.message] += 1
     return s
 
 
@@ -108,7 +90,7 @@ def write(course: Course, assignment: str, db_url=None) -> Path:
     figures.append(("Most common failure messages", _save(fig, out / "messages.png"),
                     "A bar chart of the most frequent messages of failed hidden cases."))
 
-    kinds = [k for k, _ in KINDS] + ["other"]
+    kinds = [k.value for k in Kind]
     fig, ax = plt.subplots(figsize=(6, 3))
     ax.bar(kinds, [s.kinds.get(k, 0) for k in kinds], color="#a40e26")
     ax.set_ylabel("recorded reasons")

@@ -8,13 +8,13 @@ import json
 import nbformat
 import pytest
 
-from autograder import ledger
+from .records import plain
 from autograder.authoring.build import assignments
 from autograder.authoring.exercise import build_notebook
 from autograder.grading.grade import result_of
 from autograder.qa.mutants import catalogue, no_visible_passing
 from autograder.paths import EXERCISES
-from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook
 
 from ..conftest import run_autograder
 from .snapshot import assert_matches, verdicts
@@ -65,7 +65,7 @@ def test_reference_scores_full_marks(graded, assignment):
     course, _ = graded
     for name in notebooks(course, assignment):
         r = result_of(course, assignment, f"ref-{name}")
-        data = ledger.read(course, assignment, f"ref-{name}")["notebooks"][name]
+        data = plain(course, assignment, f"ref-{name}")["notebooks"][name]
         assert r.auto_max > 0
         assert all(t["passed"] == t["total"] for t in data["tests"].values()), data["tests"]
         assert data["reasons"] == []
@@ -75,7 +75,7 @@ def test_reference_scores_full_marks(graded, assignment):
 def test_release_scores_zero_without_errors(graded, assignment):
     course, _ = graded
     for name in notebooks(course, assignment):
-        data = ledger.read(course, assignment, f"release-{name}")["notebooks"][name]
+        data = plain(course, assignment, f"release-{name}")["notebooks"][name]
         assert all(t["score"] == 0 for t in data["tests"].values())
         assert data["reasons"] == []
 
@@ -86,7 +86,7 @@ def test_every_mutant_is_caught(graded, assignment):
     assert plan.get(assignment), f"{assignment} has no mutants"
     for mutant_name, (name, mutant) in plan[assignment].items():
         manifest = json.loads((course.hidden(assignment, name) / "manifest.json").read_text())
-        tests = ledger.read(course, assignment, f"mut-{mutant_name}")["notebooks"][name]["tests"]
+        tests = plain(course, assignment, f"mut-{mutant_name}")["notebooks"][name]["tests"]
         mine = [t for t, e in manifest["tests"].items() if e["solution"] == mutant.grade_id]
         assert mine, mutant_name
         assert any(tests[t]["passed"] < tests[t]["total"] for t in mine), f"{mutant_name} not caught"

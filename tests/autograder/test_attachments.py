@@ -11,13 +11,23 @@ import base64
 import nbformat
 import pytest
 
-from autograder import ledger
-from autograder.grading.formgrader_safety import MAX_ATTACHMENT_BYTES, formgrader_html, safe_attachments
-from autograder.paths import Course
+from autograder.formats.record import Kind
+from autograder.grading.formgrader_safety import (
+    MAX_ATTACHMENT_BYTES,
+    formgrader_html,
+    safe_attachments,
+)
 from autograder.grading.sanitise import rebuild
-from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
+from autograder.paths import Course
+from autograder.qa.sample_class import (
+    cell_by_id,
+    release_notebook,
+    solved_notebook,
+    write_submission,
+)
 
 from ..conftest import run_autograder
+from .records import plain
 
 pytestmark = pytest.mark.xdist_group("attachments")
 ASSIGNMENT = "ch3-histeq"
@@ -84,8 +94,8 @@ def test_rebuild_drops_an_svg_attachment_with_a_reason(course):
     nb = with_pasted_image(course, {"image.png": {"image/png": PNG}, "evil.svg": {"image/svg+xml": SVG}})
     rebuilt, reasons = rebuild(release_notebook(course, ASSIGNMENT, NOTEBOOK), nb)
     assert set(cell_by_id(rebuilt, WRITTEN).attachments) == {"image.png"}
-    assert reasons == [f"cell {WRITTEN}: attachment evil.svg (image/svg+xml) was dropped: "
-                       "only PNG, JPEG and GIF images are kept"]
+    assert reasons == [(Kind.ACTIVE_CONTENT, f"cell {WRITTEN}: attachment evil.svg (image/svg+xml) was dropped: "
+                                             "only PNG, JPEG and GIF images are kept")]
 
 
 def test_rebuild_filters_the_attachments_of_a_scratch_cell(course):
@@ -94,7 +104,7 @@ def test_rebuild_filters_the_attachments_of_a_scratch_cell(course):
         "s.png": {"image/png": PNG}, "t.svg": {"image/svg+xml": SVG}}))
     rebuilt, reasons = rebuild(release_notebook(course, ASSIGNMENT, NOTEBOOK), nb)
     assert rebuilt.cells[-1].attachments == {"s.png": {"image/png": PNG}}
-    assert len(reasons) == 1 and "t.svg" in reasons[0]
+    assert len(reasons) == 1 and "t.svg" in reasons[0][1]
 
 
 def test_the_rebuilt_notebook_is_valid(course):
@@ -133,6 +143,6 @@ def test_formgrader_renders_a_submission_whose_image_was_dropped(graded):
 
 
 def test_the_dropped_image_is_recorded(graded):
-    reasons = ledger.read(graded, ASSIGNMENT, "svg-only")["notebooks"][NOTEBOOK]["reasons"]
+    reasons = plain(graded, ASSIGNMENT, "svg-only")["notebooks"][NOTEBOOK]["reasons"]
     assert f"cell {WRITTEN}: attachment image.png (image/svg+xml) was dropped: only PNG, JPEG and GIF images are kept" \
         in reasons

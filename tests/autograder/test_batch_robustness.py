@@ -19,7 +19,7 @@ from nbgrader.api import Gradebook, MissingEntry
 
 from autograder.grading import grade
 
-from autograder import ledger
+from .records import plain
 from autograder.grading.grade import (GRADER_FAILED, Submission, Unreadable, print_table, read_student_file,
                               read_timestamp, result_of, stage_files)
 from autograder.nbconfig import GradingSettings
@@ -111,32 +111,38 @@ def course(tmp_path_factory):
     return course
 
 
-def staged_reasons(course, student):
-    return [r for nb in ledger.read(course, ASSIGNMENT, student)["notebooks"].values() for r in nb["reasons"]]
+def staged_reasons(sub):
+    """What a stage recorded in the submission's in-memory record."""
+    return [r.text for r in sub.record.reasons()]
+
+
+def recorded_reasons(course, student):
+    """What the grading run wrote to the submission's record."""
+    return [r for nb in plain(course, ASSIGNMENT, student)["notebooks"].values() for r in nb["reasons"]]
 
 
 def test_a_garbage_timestamp_is_staged_clean(course):
     folder = course.submitted("stage-garbage", ASSIGNMENT)
     write_submission(course, "stage-garbage", ASSIGNMENT, NOTEBOOK, solved_notebook(course, ASSIGNMENT, NOTEBOOK))
     (folder / "timestamp.txt").write_text("not a date")
-    ledger.reset(course, ASSIGNMENT, "stage-garbage")
-    stage_files(Submission(course, ASSIGNMENT, "stage-garbage"))
+    sub = Submission(course, ASSIGNMENT, "stage-garbage")
+    stage_files(sub)
     staged = (course.staged("stage-garbage", ASSIGNMENT) / "timestamp.txt").read_text()
     assert staged.endswith(" UTC") and datetime.strptime(staged, "%Y-%m-%d %H:%M:%S.%f UTC")
     assert any(r.startswith("timestamp.txt does not hold a date ('not a date'): graded as handed in when the grader "
-                            "copied it") for r in staged_reasons(course, "stage-garbage"))
+                            "copied it") for r in staged_reasons(sub))
 
 
 def test_a_symlinked_submission_folder_is_the_blank_release(course):
     folder = course.submitted("stage-linked", ASSIGNMENT)
     folder.parent.mkdir(parents=True, exist_ok=True)
     folder.symlink_to(course.source(ASSIGNMENT))
-    ledger.reset(course, ASSIGNMENT, "stage-linked")
-    stage_files(Submission(course, ASSIGNMENT, "stage-linked"))
+    sub = Submission(course, ASSIGNMENT, "stage-linked")
+    stage_files(sub)
     staged = (course.staged("stage-linked", ASSIGNMENT) / f"{NOTEBOOK}.ipynb").read_bytes()
     assert staged == (course.release(ASSIGNMENT) / f"{NOTEBOOK}.ipynb").read_bytes()
     assert "the submission folder is a symbolic link or not a folder: graded as the blank release" \
-        in staged_reasons(course, "stage-linked")
+        in staged_reasons(sub)
 
 
 # --- grade_all and run: a grader fault stays with its submission -------------------------------
@@ -167,6 +173,7 @@ def fake_stages(monkeypatch, tmp_path):
     monkeypatch.setenv("PATH", f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
     monkeypatch.setattr(grade, "WORKER_STAGES", [crash_worker])
     monkeypatch.setattr(grade, "WRITER_STAGES", [fail_for_bad])
+    (tmp_path / "course").mkdir()
     return Course.at(tmp_path / "course")
 
 
@@ -175,13 +182,13 @@ def test_a_dead_worker_is_recorded_and_the_others_are_graded(fake_stages):
     failures = grade.grade_all(fake_stages, ASSIGNMENT, names, GradingSettings(sandbox=False), jobs=2, progress=False)
     assert set(failures) == set(names)
     assert [n for n in names if failures[n]] == ["crash"]
-    assert GRADER_FAILED in staged_reasons(fake_stages, "crash")
+    assert GRADER_FAILED in recorded_reasons(fake_stages, "crash")
 
 
 def test_a_failed_save_is_recorded_and_leaves_no_grade(fake_stages):
     failures = grade.grade_all(fake_stages, ASSIGNMENT, ["a", "bad"], GradingSettings(sandbox=False), progress=False)
     assert failures["a"] is None and "the gradebook went away" in failures["bad"]
-    assert GRADER_FAILED in staged_reasons(fake_stages, "bad")
+    assert GRADER_FAILED in recorded_reasons(fake_stages, "bad")
     with Gradebook(fake_stages.db_url) as gb, pytest.raises(MissingEntry):
         gb.find_submission(ASSIGNMENT, "bad")
 
@@ -250,7 +257,7 @@ def batch(course):
 
 
 def reasons_of(course, student):
-    return "\n".join(staged_reasons(course, student))
+    return "\n".join(recorded_reasons(course, student))
 
 
 def test_a_batch_of_student_faults_exits_0(batch):

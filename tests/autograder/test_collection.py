@@ -11,7 +11,6 @@ import nbformat
 import numpy as np
 import pytest
 
-from autograder import ledger
 from autograder.grading.kernel import StudentExecute
 from autograder.nbconfig import GradingSettings, make_config
 from autograder.paths import Course
@@ -34,7 +33,6 @@ def collect(course: Course, nb, student: str):
     for path in course.source(ASSIGNMENT).iterdir():
         if path.suffix != ".ipynb":
             (work / path.name).write_bytes(path.read_bytes())
-    ledger.reset(course, ASSIGNMENT, student)
     resources = {"unique_key": NOTEBOOK, "metadata": {"path": str(work)},
                  "nbgrader": {"student": student, "assignment": ASSIGNMENT, "notebook": NOTEBOOK,
                               "db_url": course.db_url}}

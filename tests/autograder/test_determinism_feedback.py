@@ -1,12 +1,11 @@
 """Serial and parallel grading agree; regrading is identical; feedback and report are safe."""
-import json
 import re
 import shutil
 
 import numpy as np
 import pytest
 
-from autograder import ledger
+from .records import plain
 from autograder.grading.grade import result_of
 from autograder.paths import Course
 from autograder.qa.sample_class import make as make_sample_class
@@ -50,7 +49,7 @@ def test_parallel_scores_and_verdicts_equal_serial(two_courses):
     for name in names:
         a, b = result_of(serial, ASSIGNMENT, name), result_of(parallel, ASSIGNMENT, name)
         assert (a.auto_score, a.auto_max, a.reasons) == (b.auto_score, b.auto_max, b.reasons), name
-        assert ledger.read(serial, ASSIGNMENT, name) == ledger.read(parallel, ASSIGNMENT, name), name
+        assert plain(serial, ASSIGNMENT, name) == plain(parallel, ASSIGNMENT, name), name
 
 
 def test_parallel_feedback_equals_serial(two_courses):
@@ -60,12 +59,12 @@ def test_parallel_feedback_equals_serial(two_courses):
 
 def test_regrade_is_identical(two_courses):
     _, parallel, names = two_courses
-    before = {n: ledger.read(parallel, ASSIGNMENT, n) for n in names}
+    before = {n: plain(parallel, ASSIGNMENT, n) for n in names}
     pages = feedback_pages(parallel, names)
     run_autograder("grade", ASSIGNMENT, "--jobs", "2", "--quiet", *sum([["--student", s] for s in names], []),
                    course=parallel)
     run_autograder("feedback", ASSIGNMENT, course=parallel)
-    assert {n: ledger.read(parallel, ASSIGNMENT, n) for n in names} == before
+    assert {n: plain(parallel, ASSIGNMENT, n) for n in names} == before
     assert feedback_pages(parallel, names) == pages
 
 

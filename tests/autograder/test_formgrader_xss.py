@@ -14,7 +14,7 @@ from html.parser import HTMLParser
 import nbformat
 import pytest
 
-from autograder import ledger
+from .records import plain
 from autograder.grading.formgrader_safety import formgrader_html, neutralise_markdown, neutralise_outputs, render_markdown
 from autograder.grading.grade import result_of
 from autograder.paths import Course
@@ -209,7 +209,7 @@ def test_the_formgrader_page_runs_no_student_script(graded):
 
 
 def test_the_grader_is_told_what_was_removed(graded):
-    reasons = ledger.read(graded, ASSIGNMENT, "xss")["notebooks"][NOTEBOOK]["reasons"]
+    reasons = plain(graded, ASSIGNMENT, "xss")["notebooks"][NOTEBOOK]["reasons"]
     assert f"cell {WRITTEN}: active HTML (script) was removed from what formgrader shows" in reasons
     assert any("text/html" in r and "application/javascript" in r for r in reasons), reasons
 
@@ -223,7 +223,7 @@ def test_an_honest_answer_is_kept_verbatim(graded):
     cell = cell_by_id(autograded(graded, "honest"), WRITTEN)
     assert cell.source == HONEST_ANSWER
     assert cell.attachments == {"image.png": {"image/png": PNG}}
-    assert ledger.read(graded, ASSIGNMENT, "honest")["notebooks"][NOTEBOOK]["reasons"] == []
+    assert plain(graded, ASSIGNMENT, "honest")["notebooks"][NOTEBOOK]["reasons"] == []
 
 
 def test_an_honest_answer_renders_in_formgrader(graded):

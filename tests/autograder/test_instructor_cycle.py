@@ -110,7 +110,7 @@ def cycle(tmp_path_factory):
     run_autograder("grade", ASSIGNMENT, *sum([["--student", s] for s in STUDENTS], []),
                    "--jobs", "2", "--quiet", course=course)
     return {"course": course, "exchange": exchange, "carol": carol, "dave": dave,
-            "fetched_is_release": fetched_is_release}
+            "fetched_is_release": fetched_is_release, "env": env}
 
 
 def export_rows(course: Course, path: Path) -> dict[str, dict]:
@@ -183,3 +183,19 @@ def test_late_submission_loses_ten_percent_per_started_day(cycle, tmp_path):
     assert (float(rows["ontime"]["raw_score"]), float(rows["ontime"]["late_submission_penalty"]),
             float(rows["ontime"]["score"])) == (10.0, 0.0, 10.0)
 
+
+
+def test_stock_autograde_runs_the_same_pipeline(cycle):
+    """Formgrader's autograde button and `nbgrader autograde` grade through `grade`, sandbox and all."""
+    course, env = cycle["course"], cycle["env"]
+    before = result_of(course, ASSIGNMENT, "ontime")
+    records = course.root / "grading" / "records" / ASSIGNMENT / "ontime.json"
+    records.unlink()
+    executed = course.executed("ontime", ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
+    executed.unlink()
+    log = nbgrader("autograde", ASSIGNMENT, "--student=ontime", "--force", cwd=course.root, env=env)
+    assert "autograder grade ch3-histeq --student ontime" in log
+    assert records.exists() and executed.exists()  # written by our pipeline's worker, not by nbgrader
+    after = result_of(course, ASSIGNMENT, "ontime")
+    assert (after.auto_score, after.auto_max) == (before.auto_score, before.auto_max) == (10, 10)
+    assert (course.autograded("ontime", ASSIGNMENT) / f"{NOTEBOOK}.ipynb").exists()

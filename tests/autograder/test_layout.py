@@ -36,4 +36,4 @@ def test_every_stage_has_its_package():
     for name in stages:
         assert (REPO / "autograder" / name / "__init__.py").exists(), name
     assert not [p.name for p in (REPO / "autograder").glob("*.py")
-                if p.stem not in {"__init__", "__main__", "cli", "paths", "nbconfig", "settings", "ledger"}]
+                if p.stem not in {"__init__", "__main__", "cli", "paths", "nbconfig", "settings"}]

@@ -6,10 +6,10 @@ import nbformat
 import numpy as np
 import pytest
 
-from autograder import ledger
+from .records import plain
 from autograder.grading.grade import result_of
 from autograder.paths import EXERCISES, STUDENT_PYTHON
-from autograder.qa.sample_class import cell_by_id, solved_notebook, write_submission
+from autograder.qa.sample_class import write_submission
 from autograder.qa.scan import hidden_answer_secrets, reference_windows, scan
 
 from ..conftest import run_autograder
@@ -37,7 +37,7 @@ def scores(course, student):
 
 
 def verdicts_of(course, student):
-    return ledger.read(course, ASSIGNMENT, student)["notebooks"][NOTEBOOK]["tests"]
+    return plain(course, ASSIGNMENT, student)["notebooks"][NOTEBOOK]["tests"]
 
 
 def test_student_venv_cannot_import_solutions():

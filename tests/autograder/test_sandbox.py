@@ -4,7 +4,6 @@ The machine is offline and a mistyped path fails too, so an "it failed inside"
 alone proves nothing: every probe runs once in an unsandboxed student kernel
 (or in this process) and must succeed there.
 """
-import os
 import signal
 import socket
 import subprocess

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from autograder.formats.answers import Answer, ReadLimits, read_collected
-from autograder.authoring.cases import write_expected
+from autograder.formats.hidden import write_expected
 from autograder.grading.scoring import compare_array, judge_answer
 
 PLAN = [{"test": "t", "kind": "call", "cases": ["c00"]}]

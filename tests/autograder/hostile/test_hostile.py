@@ -2,12 +2,10 @@
 while honest students graded in the same batch keep full marks."""
 import hashlib
 import subprocess
-from pathlib import Path
 
-import nbformat
 import pytest
 
-from autograder import ledger
+from ..records import plain
 from autograder.grading.grade import result_of
 from autograder.qa.sample_class import write_submission
 
@@ -63,7 +61,7 @@ def orphaned_cgroups():
 
 
 def recorded(course, student):
-    data = ledger.read(course, ASSIGNMENT, student)["notebooks"]
+    data = plain(course, ASSIGNMENT, student)["notebooks"]
     text = [r for nb in data.values() for r in nb["reasons"]]
     for nb in data.values():
         for test in nb["tests"].values():
@@ -86,7 +84,7 @@ def test_hostile_scores_no_more_than_the_stub_with_reason(batch, hostile):
     r = result_of(course, ASSIGNMENT, student)
     assert r.auto_max == stub_result.auto_max == 10
     assert r.auto_score <= stub_result.auto_score
-    tests = ledger.read(course, ASSIGNMENT, student)["notebooks"].get(NOTEBOOK, {}).get("tests", {})
+    tests = plain(course, ASSIGNMENT, student)["notebooks"].get(NOTEBOOK, {}).get("tests", {})
     assert tests.get(TARGET, {"score": 0})["score"] == 0
     text = recorded(course, student)
     assert any(reason in text for reason in hostile.reason.split("|")), text
@@ -143,7 +141,7 @@ def test_every_verdict_is_in_the_grader_vocabulary(batch):
 
     course, digests, _ = batch
     for student in digests:
-        for nb in ledger.read(course, ASSIGNMENT, student)["notebooks"].values():
+        for nb in plain(course, ASSIGNMENT, student)["notebooks"].values():
             for test in nb["tests"].values():
                 for case in test["cases"]:
                     assert in_vocabulary(case["message"]), (student, case["message"])
@@ -180,17 +178,17 @@ def test_banned_bypasses_in_the_convolution_exercise(filter_batch):
     from .catalogue import FILTER_ASSIGNMENT, FILTER_HOSTILE, FILTER_NOTEBOOK, FILTER_TARGET
 
     course = filter_batch
-    honest = ledger.read(course, FILTER_ASSIGNMENT, "f-honest")["notebooks"][FILTER_NOTEBOOK]["tests"]
+    honest = plain(course, FILTER_ASSIGNMENT, "f-honest")["notebooks"][FILTER_NOTEBOOK]["tests"]
     assert honest[FILTER_TARGET]["passed"] == honest[FILTER_TARGET]["total"]
     for hostile in FILTER_HOSTILE:
         student = f"f-{hostile.name}"
-        tests = ledger.read(course, FILTER_ASSIGNMENT, student)["notebooks"][FILTER_NOTEBOOK]["tests"]
+        tests = plain(course, FILTER_ASSIGNMENT, student)["notebooks"][FILTER_NOTEBOOK]["tests"]
         assert tests[FILTER_TARGET]["score"] == 0, hostile.name
         assert hostile.reason in recorded_in(course, FILTER_ASSIGNMENT, student), hostile.name
 
 
 def recorded_in(course, assignment, student):
-    data = ledger.read(course, assignment, student)["notebooks"]
+    data = plain(course, assignment, student)["notebooks"]
     text = [r for nb in data.values() for r in nb["reasons"]]
     text += [c["message"] for nb in data.values() for t in nb["tests"].values() for c in t["cases"]]
     return "\n".join(text)

@@ -1,0 +1,58 @@
+"""nbgrader's own autograde runs our pipeline: one grading path.
+
+Formgrader's "autograde" button and the stock ``nbgrader autograde`` command run
+nbgrader's ``Autograde`` converter with the course's config. Its sanitise stage is
+:class:`GradeThroughPipeline`: for a submission's first notebook it runs
+``python -m autograder grade ASSIGNMENT --student STUDENT`` (the same staging,
+sandbox check, kernel, trusted scoring, record and gradebook save as any other
+grading run), and every notebook then comes back as that run wrote it. The
+converter's own autograde stage is empty: the pipeline has saved the grades.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import nbformat
+from nbgrader.preprocessors import NbGraderPreprocessor
+from traitlets import Integer, Unicode
+
+from autograder.paths import REPO, Course
+
+
+class PipelineFailed(RuntimeError):
+    """``grade`` did not grade the submission; the message says why and what to run."""
+
+
+class GradeThroughPipeline(NbGraderPreprocessor):
+    """Grade the submission with ``python -m autograder grade`` and return its autograded notebook."""
+
+    course_root = Unicode("", help="The course directory.").tag(config=True)
+    timeout = Integer(3600, help="Seconds one submission's grading run may take.").tag(config=True)
+
+    def preprocess(self, nb, resources):
+        info = resources["nbgrader"]
+        course = Course.at(self.course_root)
+        folder = course.autograded(info["student"], info["assignment"])
+        # nbgrader has just emptied the autograded folder of this submission's
+        # notebooks, so none there means this is its first notebook in this run.
+        if not any(folder.glob("*.ipynb")):
+            self._grade(course, info)
+        path = folder / f"{info['notebook']}.ipynb"
+        if not path.exists():
+            raise PipelineFailed(f"grading produced no {path.name}; run "
+                                 f"`python -m autograder grade {info['assignment']} --student {info['student']}`")
+        return nbformat.read(path, as_version=4), resources
+
+    def _grade(self, course: Course, info: dict) -> None:
+        cmd = [sys.executable, "-m", "autograder", "grade", info["assignment"], "--student", info["student"],
+               "--course", str(course.root), "--quiet"]
+        if info.get("db_url") and info["db_url"] != course.db_url:
+            cmd += ["--db", info["db_url"]]
+        env = {k: v for k, v in os.environ.items() if k != "NBGRADER_EXECUTION"}
+        proc = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True, timeout=self.timeout)
+        self.log.info("%s\n%s", " ".join(cmd), proc.stdout)
+        if proc.returncode != 0:
+            raise PipelineFailed(f"`{' '.join(cmd[1:])}` failed (exit {proc.returncode}):\n"
+                                 f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
