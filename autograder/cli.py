@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import warnings
 import sys
@@ -15,17 +16,33 @@ from autograder.reporting import export, feedback, report
 COMMANDS = [build, release, grade, feedback, export, report, sample_class]
 
 
-def main(argv=None) -> int:
-    # nbgrader 0.9's Gradebook trips SQLAlchemy 2.1's autoflush warning on every
-    # submission; it is harmless and would bury the grade table.
+@contextlib.contextmanager
+def _quiet_gradebook():
+    """What nbgrader's Gradebook needs while a command runs, undone afterwards.
+
+    It runs the ``alembic`` executable, so this venv's bin/ goes on PATH even
+    when the venv is not activated; and nbgrader 0.9 trips SQLAlchemy 2.1's
+    autoflush warning on every submission, which is harmless and would bury
+    the grade table.
+    """
     from sqlalchemy.exc import SAWarning
 
-    warnings.filterwarnings("ignore", category=SAWarning)
-    # nbgrader's Gradebook runs the `alembic` executable: keep our venv's bin/ on PATH
-    # even when the venv is not activated.
+    before = os.environ.get("PATH")
     bindir = str(Path(sys.executable).parent)
-    if bindir not in os.environ.get("PATH", "").split(os.pathsep):
-        os.environ["PATH"] = bindir + os.pathsep + os.environ.get("PATH", "")
+    try:
+        if bindir not in (before or "").split(os.pathsep):
+            os.environ["PATH"] = bindir + os.pathsep + (before or "")
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", category=SAWarning)
+            yield
+    finally:
+        if before is None:
+            os.environ.pop("PATH", None)
+        else:
+            os.environ["PATH"] = before
+
+
+def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m autograder", description=__doc__)
     parser.add_argument("--course", help="course directory (default: ./course in the repository)")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -34,5 +51,6 @@ def main(argv=None) -> int:
         command.add_parser(sub).add_argument("--course", default=argparse.SUPPRESS,
                                              help="course directory")
     args = parser.parse_args(argv)
-    args.run(args)
+    with _quiet_gradebook():
+        args.run(args)
     return 0

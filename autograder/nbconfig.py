@@ -5,8 +5,6 @@ so formgrader, the CLI and our own API calls all see the same pipeline.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from nbconvert.preprocessors import ClearMetadataPreprocessor
 from nbgrader import preprocessors as nbp
 from traitlets.config import Config
@@ -16,37 +14,11 @@ from autograder.grading.kernel import StudentExecute
 from autograder.grading.late import PerDayPenalty
 from autograder.grading.stock_autograde import GradeThroughPipeline
 from autograder.paths import Course
+from autograder.settings import GradingSettings
 from autograder.grading.sanitise import RebuildFromRelease, ReplayExecuted, StubClearSolutions
 from autograder.grading.scoring import TrustedScoring
 
 COURSE_ID = "cv-companion"
-
-
-@dataclass(frozen=True)
-class GradingSettings:
-    """Limits and switches of one grading run (the defaults are the normal profile)."""
-
-    cell_timeout: int = 60
-    notebook_timeout: int = 900
-    case_seconds: float = 10.0
-    sandbox: bool = True
-    memory_bytes: int = 2 * 1024**3
-    max_pids: int = 64
-    cpu_seconds: int = 600
-    file_bytes: int = 64 * 1024**2
-    max_output_bytes: int = 2_000_000
-    db_url: str | None = None
-
-    @classmethod
-    def profile(cls, name: str, **overrides) -> "GradingSettings":
-        """``normal`` for real classes; ``fast`` for tests and hostile batches (short limits)."""
-        presets = {
-            "normal": {},
-            "fast": {"cell_timeout": 10, "notebook_timeout": 90, "case_seconds": 3.0,
-                     "memory_bytes": 768 * 1024**2, "cpu_seconds": 120, "file_bytes": 16 * 1024**2,
-                     "max_output_bytes": 500_000},
-        }
-        return cls(**{**presets[name], **overrides})
 
 
 # Release: nbgrader's own list, with our stub-aware ClearSolutions in its place.
@@ -98,15 +70,8 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.Autograde.autograde_preprocessors = STOCK_AUTOGRADE_STAGES
     if settings.db_url:
         c.CourseDirectory.db_url = settings.db_url
-    c.StudentExecute.timeout = settings.cell_timeout
-    c.StudentExecute.notebook_timeout = settings.notebook_timeout
-    c.StudentExecute.case_seconds = settings.case_seconds
-    c.StudentExecute.sandbox = settings.sandbox
-    c.StudentExecute.memory_bytes = settings.memory_bytes
-    c.StudentExecute.max_pids = settings.max_pids
-    c.StudentExecute.cpu_seconds = settings.cpu_seconds
-    c.StudentExecute.file_bytes = settings.file_bytes
-    c.StudentExecute.max_output_bytes = settings.max_output_bytes
+    c.StudentExecute.timeout = settings.cell_timeout  # nbclient's own per-cell timeout
+    c.StudentExecute.settings = settings
     for name in ("StudentExecute", "TrustedScoring", "RebuildFromRelease", "ReplayExecuted",
                  "GradeThroughPipeline"):
         c[name].course_root = str(course.root)
@@ -125,8 +90,22 @@ from autograder.nbconfig import configure
 from autograder.paths import Course
 
 configure(c, Course.at(Path(__file__).resolve().parent))
+
+# Grading limits for this course (see autograder/settings.py for each one), e.g.
+# c.GradingLimits.cell_timeout = 120
 '''
 
 
 def write_config_file(course: Course) -> None:
-    course.config_file.write_text(CONFIG_FILE)
+    """Write the course's config; an existing one (an instructor's limits) is kept."""
+    if not course.config_file.exists():
+        course.config_file.write_text(CONFIG_FILE)
+
+
+def course_config(course: Course) -> Config:
+    """What the course's ``nbgrader_config.py`` sets (its limits included)."""
+    from traitlets.config.loader import PyFileConfigLoader
+
+    if not course.config_file.exists():
+        return make_config(course)
+    return PyFileConfigLoader(course.config_file.name, path=str(course.root)).load_config()

@@ -64,5 +64,9 @@ class Course:
     def executed(self, student: str = "", assignment: str = "") -> Path:
         return self.root / "grading" / "executed" / student / assignment
 
-    def verdicts(self, assignment: str, student: str) -> Path:
-        return self.root / "grading" / "verdicts" / assignment / f"{student}.json"
+    def assignment_settings(self, assignment: str) -> Path:
+        """The assignment's own settings as built (its due date), copied from exercises/."""
+        return self.root / "assignments" / f"{assignment}.json"
+
+    def built_assignments(self) -> list[str]:
+        return sorted(p.name for p in self.source().iterdir() if p.is_dir()) if self.source().exists() else []

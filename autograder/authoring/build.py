@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 
 import nbformat
@@ -10,6 +11,7 @@ from autograder import nbconfig
 from autograder.formats.hidden import (CaseRef, Manifest, TestEntry, expected_folder, inputs_folder, write_call_inputs,
                                        write_expected, write_manifest)
 from autograder.authoring.exercise import build_notebook
+from autograder.grading.late import due_date
 from autograder.paths import EXERCISES, IN_KERNEL, Course
 
 STUDENT_FILES = {
@@ -58,6 +60,10 @@ def build_assignment(course: Course, assignment: str) -> list[str]:
         names.append(built.name)
     for name, src in STUDENT_FILES.items():
         shutil.copy(src, target / name)
+    settings = course.assignment_settings(assignment)
+    settings.parent.mkdir(parents=True, exist_ok=True)
+    given = folder / "assignment.json"
+    settings.write_text(given.read_text() if given.exists() else json.dumps({"duedate": None}))
     return names
 
 
@@ -67,7 +73,9 @@ def run(args: argparse.Namespace) -> None:
     nbconfig.write_config_file(course)
     for assignment in args.assignments or assignments():
         names = build_assignment(course, assignment)
-        print(f"built {assignment}: {', '.join(names)}")
+        due = due_date(course, assignment)
+        print(f"built {assignment}: {', '.join(names)}" + (f" (due {due:%Y-%m-%d %H:%M} UTC)" if due else
+                                                            " (no due date: it is never late)"))
 
 
 def add_parser(sub) -> None:

@@ -6,9 +6,9 @@ import argparse
 from nbgrader.api import Gradebook
 from nbgrader.apps import NbGraderAPI
 
-from autograder.authoring.build import assignments
 from autograder.grading.late import due_date
-from autograder.nbconfig import COURSE_ID, GradingSettings, make_config
+from autograder.nbconfig import COURSE_ID, make_config
+from autograder.settings import GradingSettings
 from autograder.paths import Course
 
 
@@ -18,7 +18,7 @@ class ReleaseError(RuntimeError):
 
 def release(course: Course, assignment: str, db_url: str | None = None) -> None:
     with Gradebook(db_url or course.db_url, COURSE_ID) as gb:
-        gb.update_or_create_assignment(assignment, duedate=due_date(assignment))
+        gb.update_or_create_assignment(assignment, duedate=due_date(course, assignment))
     api = NbGraderAPI(config=make_config(course, GradingSettings(db_url=db_url)))
     result = api.generate_assignment(assignment, force=True, create=True)
     if not result["success"]:
@@ -27,7 +27,7 @@ def release(course: Course, assignment: str, db_url: str | None = None) -> None:
 
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
-    for assignment in args.assignments or assignments():
+    for assignment in args.assignments or course.built_assignments():
         release(course, assignment, args.db)
         print(f"released {assignment} -> {course.release(assignment)}")
 

@@ -37,6 +37,7 @@ from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Integer
 from turbohtml.clean import OnDisallowed, Policy, sanitize_report
 
+from autograder.formats.cells import grade_id
 from autograder.formats.record import Kind, NotebookRecord
 from autograder.paths import Course
 
@@ -207,7 +208,7 @@ class NeutraliseActiveContent(NbGraderPreprocessor):
     def preprocess(self, nb, resources):
         reasons = []
         for index, cell in enumerate(nb.cells):
-            where = cell.metadata.get("nbgrader", {}).get("grade_id") or f"#{index + 1}"
+            where = grade_id(cell) or f"#{index + 1}"
             if "attachments" in cell:
                 kept, dropped = safe_attachments(cell.attachments, self.max_attachment_bytes)
                 reasons += [f"cell {where}: {r}" for r in dropped]

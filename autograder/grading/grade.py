@@ -44,14 +44,11 @@ from tqdm import tqdm
 
 from autograder.formats import record as records
 from autograder.formats.record import WHOLE_SUBMISSION, GradingRecord, Kind
-from autograder.nbconfig import (EXECUTE_STAGES, INERT_STAGES, REPLAY_STAGES, SANITIZE_STAGES, GradingSettings,
+from autograder.nbconfig import (EXECUTE_STAGES, INERT_STAGES, REPLAY_STAGES, SANITIZE_STAGES, course_config,
                                  make_config)
+from autograder.settings import GradingSettings
 from autograder.paths import Course
 from autograder.grading.sandbox import SandboxUnavailable, check_available
-
-MAX_NOTEBOOK_BYTES = 20 * 1024 * 1024
-MAX_CELLS = 2000
-
 
 @dataclass
 class Submission:
@@ -59,8 +56,6 @@ class Submission:
     assignment: str
     student: str
     settings: GradingSettings = field(default_factory=GradingSettings)
-    max_bytes: int = MAX_NOTEBOOK_BYTES
-    max_cells: int = MAX_CELLS
     record: GradingRecord = None  # what grading found; filled by the stages, written once
 
     def __post_init__(self):
@@ -151,7 +146,7 @@ def read_student_file(dir_fd: int, name: str, max_bytes: int) -> bytes:
         os.close(fd)
 
 
-def notebook_problem_in(raw: bytes, max_cells: int = MAX_CELLS) -> str | None:
+def notebook_problem_in(raw: bytes, max_cells: int = GradingSettings.max_cells) -> str | None:
     """Why notebook bytes cannot be graded as they are, or None (the cell cap comes before parsing)."""
     if raw.count(b'"cell_type"') > max_cells:
         return f"the notebook has more than {max_cells} cells"
@@ -261,8 +256,8 @@ def stage_files(sub: Submission) -> None:
             sub.reason(extra, Kind.MISSING, f"extra notebook {extra}.ipynb was ignored")
         for name in expected:
             try:
-                raw = read_student_file(dir_fd, f"{name}.ipynb", sub.max_bytes)
-                problem = notebook_problem_in(raw, sub.max_cells)
+                raw = read_student_file(dir_fd, f"{name}.ipynb", sub.settings.max_notebook_bytes)
+                problem = notebook_problem_in(raw, sub.settings.max_cells)
             except Unreadable as exc:
                 problem = f"the notebook {exc}"
             raw_read = problem is None or str(problem) != "the notebook is missing"
@@ -401,16 +396,15 @@ def _worker_died(sub: Submission, detail: str) -> tuple[str, GradingRecord]:
 
 
 def grade_all(course: Course, assignment: str, names: list[str], settings: GradingSettings,
-              jobs: int = 1, progress: bool = True, max_bytes: int = MAX_NOTEBOOK_BYTES,
-              max_cells: int = MAX_CELLS) -> dict[str, str | None]:
+              jobs: int = 1, progress: bool = True) -> dict[str, str | None]:
     """Grade ``names``; kernels in ``jobs`` parallel processes, gradebook writes here only.
 
     Returns each student's grader failure (None: graded). A failure is recorded
     as that submission's reason and nothing is saved for it; the batch goes on.
     """
     if settings.sandbox:
-        check_available()
-    subs = {name: Submission(course, assignment, name, settings, max_bytes, max_cells) for name in names}
+        check_available(settings.bwrap)
+    subs = {name: Submission(course, assignment, name, settings) for name in names}
     failures: dict[str, str | None] = {}
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
@@ -534,10 +528,11 @@ def check_released(course: Course, assignment: str, db_url: str | None) -> None:
 
 def run(args: argparse.Namespace) -> None:
     course = Course.at(args.course)
-    overrides = {"sandbox": not args.no_sandbox, "db_url": args.db}
-    if args.timeout:
-        overrides["cell_timeout"] = args.timeout
-    settings = GradingSettings.profile(args.profile, **overrides)
+    # The course's configured limits, then the profile's, then the flags given.
+    settings = GradingSettings.from_config(course_config(course), args.profile, sandbox=not args.no_sandbox,
+                                           db_url=args.db, cell_timeout=args.timeout,
+                                           max_notebook_bytes=args.max_notebook_bytes, max_cells=args.max_cells,
+                                           bwrap=args.bwrap)
     if args.no_sandbox:
         print("WARNING: --no-sandbox: student code runs with the grader's own rights, network "
               "and files. Use it only for code you trust.", file=sys.stderr)
@@ -547,9 +542,7 @@ def run(args: argparse.Namespace) -> None:
     check_released(course, args.assignment, args.db)
     crashed = None
     try:
-        failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs,
-                             progress=not args.quiet, max_bytes=args.max_notebook_bytes,
-                             max_cells=args.max_cells)
+        failures = grade_all(course, args.assignment, names, settings, jobs=args.jobs, progress=not args.quiet)
     except SandboxUnavailable as exc:
         print(f"grade: {exc}", file=sys.stderr)
         raise SystemExit(2)
@@ -578,10 +571,11 @@ def add_parser(sub):
     p.add_argument("--profile", choices=["normal", "fast"], default="normal",
                    help="limits: normal (real classes) or fast (tests; short timeouts)")
     p.add_argument("--timeout", type=int, help="wall-clock seconds per cell (default: the profile's)")
-    p.add_argument("--max-notebook-bytes", type=int, default=MAX_NOTEBOOK_BYTES,
-                   help="larger notebooks are not parsed (default %(default)s)")
-    p.add_argument("--max-cells", type=int, default=MAX_CELLS,
-                   help="notebooks with more cells are not parsed (default %(default)s)")
+    p.add_argument("--max-notebook-bytes", type=int,
+                   help=f"larger notebooks are not parsed (default {GradingSettings.max_notebook_bytes})")
+    p.add_argument("--max-cells", type=int,
+                   help=f"notebooks with more cells are not parsed (default {GradingSettings.max_cells})")
+    p.add_argument("--bwrap", help="the bubblewrap binary (default: the installed one)")
     p.add_argument("--no-sandbox", action="store_true",
                    help="run student code WITHOUT bubblewrap (trusted code only)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

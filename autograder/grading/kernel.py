@@ -25,12 +25,13 @@ from nbclient import NotebookClient
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
 from nbformat.v4 import new_output
 from nbgrader.preprocessors import Execute
-from traitlets import Any, Bool, Float, Integer, Unicode
+from traitlets import Any, Bool, Instance, Unicode
 
 from autograder.formats import answers as answer_files
 from autograder.formats.hidden import inputs_folder, read_manifest
 from autograder.formats.record import Kind, NotebookRecord
 from autograder.paths import IN_KERNEL, STUDENT_PYTHON, Course
+from autograder.settings import GradingSettings
 from autograder.grading.sandbox import SECCOMP_SYSCALL, KernelBox, Limits, no_exec_program
 
 COLLECTOR = (IN_KERNEL / "collect.py").read_text()
@@ -61,7 +62,7 @@ class KernelUnresponsive(RuntimeError):
 class StudentKernelManager(AsyncKernelManager):
     """ipykernel from the student venv, optionally inside a :class:`KernelBox`."""
 
-    python = Unicode(str(STUDENT_PYTHON)).tag(config=True)
+    python = Unicode(str(STUDENT_PYTHON), help="The student venv's python (set by StudentExecute).")
     box = Any(None, allow_none=True)
     sandboxed = Bool(True)
 
@@ -106,15 +107,15 @@ def message_bytes(msg: dict) -> int:
 class StudentExecute(Execute):
     """nbgrader's Execute, in the student venv and the sandbox, then the collection step."""
 
-    course_root = Unicode("").tag(config=True)
-    case_seconds = Float(10.0, help="Soft time limit of one hidden case.").tag(config=True)
-    notebook_timeout = Integer(900, help="Wall-clock seconds for all cells of a notebook.").tag(config=True)
-    max_output_bytes = Integer(2_000_000, help="Cap on everything a notebook's cells print.").tag(config=True)
-    sandbox = Bool(True, help="Run the kernel under bubblewrap with cgroup limits.").tag(config=True)
-    memory_bytes = Integer(Limits.memory_bytes).tag(config=True)
-    max_pids = Integer(Limits.pids).tag(config=True)
-    cpu_seconds = Integer(Limits.cpu_seconds).tag(config=True)
-    file_bytes = Integer(Limits.file_bytes).tag(config=True)
+    course_root = Unicode("", help="The course directory (hidden cases, kernel boxes).").tag(config=True)
+    settings = Instance(GradingSettings, args=(), help="The run's limits and switches "
+                        "(autograder/settings.py); its cell_timeout is also nbclient's timeout.").tag(config=True)
+    student_python = Unicode(str(STUDENT_PYTHON), help="The student venv's python, which runs the kernel."
+                             ).tag(config=True)
+
+    @property
+    def sandbox(self) -> bool:
+        return self.settings.sandbox
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("kernel_manager_class", StudentKernelManager)
@@ -126,7 +127,8 @@ class StudentExecute(Execute):
         self.box = None
 
     def create_kernel_manager(self):
-        self.km = self.kernel_manager_class(config=self.config, box=self.box, sandboxed=self.sandbox)
+        self.km = self.kernel_manager_class(config=self.config, box=self.box, sandboxed=self.sandbox,
+                                            python=self.student_python)
         return self.km
 
     def process_message(self, msg, cell, cell_index):
@@ -138,7 +140,7 @@ class StudentExecute(Execute):
             if self._collecting:
                 return None
             self._output_bytes += message_bytes(msg)
-            if self._output_bytes > self.max_output_bytes:
+            if self._output_bytes > self.settings.max_output_bytes:
                 if not self._truncated:
                     self._truncated = True
                     cell.outputs.append(new_output("stream", name="stdout",
@@ -154,10 +156,11 @@ class StudentExecute(Execute):
         self._record = resources.setdefault("cvc_record", NotebookRecord())
         self._output_bytes, self._truncated, self._collecting, self._stopped = 0, False, False, False
         hidden = course.hidden(info["assignment"], info["notebook"])
-        limits = Limits(memory_bytes=self.memory_bytes, pids=self.max_pids,
-                        cpu_seconds=self.cpu_seconds, file_bytes=self.file_bytes)
+        limits = Limits(memory_bytes=self.settings.memory_bytes, pids=self.settings.max_pids,
+                        cpu_seconds=self.settings.cpu_seconds, file_bytes=self.settings.file_bytes,
+                        bwrap=self.settings.bwrap)
         root = course.root / "grading" / "kernels" / uuid.uuid4().hex[:12]
-        self.box = KernelBox(root, root / "answers", Path(self.kernel_manager_class.python.default_value), limits)
+        self.box = KernelBox(root, root / "answers", Path(self.student_python), limits)
         self.box.create(work_from=Path(resources.get("metadata", {}).get("path") or "."))
         resources.setdefault("metadata", {})["path"] = str(self.box.work)
         # Scoring reads the answers from here; absent means nothing was collected.
@@ -193,9 +196,9 @@ class StudentExecute(Execute):
             for index, cell in enumerate(self.nb.cells):
                 if cell.cell_type != "code":
                     continue
-                remaining = self.notebook_timeout - (time.monotonic() - started)
+                remaining = self.settings.notebook_timeout - (time.monotonic() - started)
                 if remaining <= 1:
-                    self._record.add(Kind.TIMEOUT, f"the notebook ran out of time ({self.notebook_timeout} s); "
+                    self._record.add(Kind.TIMEOUT, f"the notebook ran out of time ({self.settings.notebook_timeout} s); "
                                                   f"cells from {index + 1} on did not run")
                     break
                 self.timeout = int(min(cell_timeout, remaining))
@@ -222,17 +225,10 @@ class StudentExecute(Execute):
 
     def _check_responsive(self, seconds: float = 10.0) -> None:
         """Raise KernelUnresponsive unless the kernel answers a kernel_info request in time."""
-        msg_id = self.kc.kernel_info()
-        deadline = time.monotonic() + seconds
-        get = run_sync(self.kc.shell_channel.get_msg)
-        while time.monotonic() < deadline:
-            try:
-                msg = get(timeout=max(0.1, deadline - time.monotonic()))
-            except queue.Empty:
-                break
-            if msg.get("parent_header", {}).get("msg_id") == msg_id:
-                return
-        raise KernelUnresponsive()
+        try:
+            run_sync(self.kc.wait_for_ready)(timeout=seconds)
+        except RuntimeError:
+            raise KernelUnresponsive() from None
 
     def _quiet_execute(self, code: str, timeout: float) -> bool:
         """Run trusted code in the kernel, discarding its output; True if it finished in time."""
@@ -314,9 +310,9 @@ class StudentExecute(Execute):
         if not self.sandbox and inputs_folder(hidden).exists():
             self.box.add_inputs(inputs_folder(hidden))  # trusted code only: nothing to hold
         source = (f"{COLLECTOR}\n_cvc_collect({plan!r}, {str(self.box.inputs)!r}, "
-                  f"{str(self.box.answers)!r}, {self.case_seconds!r}, {bool(self.sandbox)!r})\n")
+                  f"{str(self.box.answers)!r}, {self.settings.case_seconds!r}, {bool(self.sandbox)!r})\n")
         cases = sum(len(item["cases"]) for item in plan)
-        deadline = time.monotonic() + cases * self.case_seconds + 5 * len(plan) + 30
+        deadline = time.monotonic() + cases * self.settings.case_seconds + 5 * len(plan) + 30
         self.kc.execute(source, silent=True, store_history=False, allow_stdin=False)
         if self.sandbox:
             if not self._hold_unarmed(unarmed, deadline):

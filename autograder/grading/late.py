@@ -2,8 +2,9 @@
 
 A notebook handed in after the assignment's due date loses ``percent_per_day``
 of its score for every started day late, down to zero. The due date lives in
-``exercises/<assignment>/assignment.json`` and is stored in the gradebook by
-``release``; the submission time is nbgrader's ``timestamp.txt``, as
+``exercises/<assignment>/assignment.json``; ``build`` copies it into the course
+(``COURSE/assignments/<assignment>.json``) and ``release`` stores it in the
+gradebook; the submission time is nbgrader's ``timestamp.txt``, as
 ``grade.stage_files`` checked and rewrote it: one that cannot be read counts
 as handed in when the grader staged it (its content and mtime are the
 student's to set, the grader's clock is not), with the reason recorded; a
@@ -18,7 +19,7 @@ from datetime import datetime, timezone
 from nbgrader.plugins.latesubmission import LateSubmissionPlugin
 from traitlets import Float
 
-from autograder.paths import EXERCISES
+from autograder.paths import Course
 
 
 class PerDayPenalty(LateSubmissionPlugin):
@@ -31,9 +32,9 @@ class PerDayPenalty(LateSubmissionPlugin):
         return round(min(score, score * self.percent_per_day * days / 100), 2)
 
 
-def due_date(assignment: str) -> datetime | None:
-    """The due date of ``assignment`` (naive UTC, as nbgrader stores it), or None."""
-    path = EXERCISES / assignment / "assignment.json"
+def due_date(course: Course, assignment: str) -> datetime | None:
+    """The due date of ``assignment`` in ``course`` (naive UTC, as nbgrader stores it), or None."""
+    path = course.assignment_settings(assignment)
     if not path.exists():
         return None
     text = json.loads(path.read_text()).get("duedate")

@@ -58,6 +58,8 @@ import sys
 import time
 import uuid
 from dataclasses import dataclass, field
+
+from autograder.settings import GradingSettings
 from pathlib import Path
 
 CGROUP_ROOT = Path("/sys/fs/cgroup")
@@ -83,10 +85,11 @@ class SandboxUnavailable(RuntimeError):
 class Limits:
     """Resource limits of one student kernel."""
 
-    memory_bytes: int = 2 * 1024**3
-    pids: int = 64
-    cpu_seconds: int = 600
-    file_bytes: int = 64 * 1024**2
+    # The limits a course can set come from its settings (autograder/settings.py).
+    memory_bytes: int = GradingSettings.memory_bytes
+    pids: int = GradingSettings.max_pids
+    cpu_seconds: int = GradingSettings.cpu_seconds
+    file_bytes: int = GradingSettings.file_bytes
     tmp_bytes: int = 128 * 1024**2
     cpus: float = 1.0
     cpu_shares: int = 1024
@@ -99,16 +102,16 @@ class Limits:
     # Kernel uids are claimed from [uid_base, uid_base + uid_count); none may be in /etc/passwd.
     uid_base: int = 2_000_000_000
     uid_count: int = 1 << 24
+    bwrap: str = GradingSettings.bwrap  # the binary ("": the installed one)
 
 
 def running_as_root() -> bool:
     return os.geteuid() == 0
 
 
-def bwrap_path() -> str:
-    # CVC_BWRAP names another bwrap binary (the tests use it to simulate a missing one).
-    wanted = os.environ.get("CVC_BWRAP")
-    if wanted is not None:
+def bwrap_path(wanted: str = "") -> str:
+    """The bubblewrap binary: ``wanted`` (the ``bwrap`` setting) if given, else the one installed."""
+    if wanted:
         path = wanted if Path(wanted).is_file() else None
     else:
         path = shutil.which("bwrap") or ("/usr/bin/bwrap" if Path("/usr/bin/bwrap").exists() else None)
@@ -665,7 +668,7 @@ class KernelBox:
     def bwrap_args(self, env: dict[str, str], seccomp_fd: int | None = None) -> list[str]:
         # Unprivileged bwrap already drops them; --cap-drop says so whoever runs it. The tests'
         # weakened box keeps every capability of the user namespace instead.
-        args = [bwrap_path(), *(["--cap-drop", "ALL"] if self.cap_drop else ["--cap-add", "ALL"]),
+        args = [bwrap_path(self.limits.bwrap), *(["--cap-drop", "ALL"] if self.cap_drop else ["--cap-add", "ALL"]),
                 "--unshare-all", "--unshare-user", "--unshare-pid",
                 "--die-with-parent", "--new-session", "--clearenv",
                 "--ro-bind", "/usr", "/usr",
@@ -757,9 +760,9 @@ def _zombie(proc_dir: Path) -> bool:
         return True  # gone already
 
 
-def check_available() -> None:
+def check_available(bwrap: str = "") -> None:
     """Raise :class:`SandboxUnavailable`, saying what to install, if a kernel cannot be sandboxed."""
-    bwrap_path()
+    bwrap_path(bwrap)
     if sys.platform != "linux":
         raise SandboxUnavailable("the sandbox needs Linux namespaces")
     seccomp_program()  # an architecture without a syscall table

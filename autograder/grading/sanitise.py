@@ -14,6 +14,7 @@ import nbformat
 from nbgrader.preprocessors import ClearSolutions, NbGraderPreprocessor
 from traitlets import Unicode
 
+from autograder.formats.cells import grade_id, nbgrader_meta
 from autograder.formats.record import Kind, NotebookRecord
 from autograder.grading.formgrader_safety import safe_attachments
 from autograder.paths import Course
@@ -30,10 +31,6 @@ class StubClearSolutions(ClearSolutions):
             return super()._replace_solution_region(cell, language)
         cell.source = stub
         return True
-
-
-def _grade_id(cell):
-    return cell.metadata.get("nbgrader", {}).get("grade_id")
 
 
 def _keep_attachments(cell, theirs, reasons, where):
@@ -73,12 +70,12 @@ def rebuild(template, submitted):
     for markdown, their pasted images: see :func:`safe_attachments`).
     """
     reasons = []
-    anchors = {_grade_id(c): c for c in template.cells}
+    anchors = {grade_id(c): c for c in template.cells}
     first = {}
     before = {}  # grade id -> scratch cells that came before it
     pending = []
     for cell in submitted.cells:
-        gid = _grade_id(cell)
+        gid = grade_id(cell)
         if gid in anchors and gid not in first:
             first[gid] = cell
             before[gid], pending = pending, []
@@ -87,19 +84,19 @@ def rebuild(template, submitted):
             pending.append(_scratch(cell, reasons))
         else:
             pending.append(_scratch(cell, reasons))
-    order = [gid for gid in (_grade_id(c) for c in template.cells) if gid in first]
+    order = [gid for gid in (grade_id(c) for c in template.cells) if gid in first]
     if [gid for gid in first] != order:
         reasons.append((Kind.TAMPERED, "cells were reordered: the release's order was restored"))
     if submitted.metadata.get("kernelspec", {}).get("name") != template.metadata.get("kernelspec", {}).get("name"):
         reasons.append((Kind.TAMPERED, "the kernelspec was changed: the release's was restored"))
     cells = []
     for tcell in template.cells:
-        gid = _grade_id(tcell)
+        gid = grade_id(tcell)
         cells.extend(before.get(gid, []))
         mine = first.get(gid)
-        meta = tcell.metadata.get("nbgrader", {})
+        meta = nbgrader_meta(tcell)
         if mine is not None:
-            theirs = mine.metadata.get("nbgrader", {})
+            theirs = nbgrader_meta(mine)
             if any(theirs.get(k) != meta.get(k) for k in IDENTITY_KEYS if k in meta or k in theirs):
                 reasons.append((Kind.TAMPERED, f"the nbgrader metadata of cell {gid} was changed: restored"))
             if meta.get("grade") and mine.cell_type == "code" and any(

@@ -23,6 +23,7 @@ from nbgrader.preprocessors import NbGraderPreprocessor
 from traitlets import Unicode
 
 from autograder.formats.answers import Answer
+from autograder.formats.cells import grade_id, is_locked
 from autograder.formats.hidden import expected_folder, read_expected, read_manifest
 from autograder.formats.record import CaseResult, Kind, NotebookRecord, TestResult
 from autograder.grading.banned import find_banned_in_cells
@@ -172,9 +173,9 @@ class TrustedScoring(NbGraderPreprocessor):
         # Banned names are checked in every cell the student could write, not only the
         # solution cell: a scratch cell could otherwise redefine the function.
         written = [c.source for c in nb.cells
-                   if c.cell_type == "code" and not c.metadata.get("nbgrader", {}).get("locked")]
+                   if c.cell_type == "code" and not is_locked(c)]
         for cell in nb.cells:
-            test_id = cell.metadata.get("nbgrader", {}).get("grade_id")
+            test_id = grade_id(cell)
             if test_id not in manifest.tests:
                 continue
             entry = manifest.tests[test_id]

@@ -12,14 +12,11 @@ import shutil
 import nbformat
 
 from autograder.qa.mutants import catalogue
+from autograder.formats.cells import grade_id, is_solution
 from autograder.formats.hidden import read_manifest
 from autograder.paths import Course
 
 SAMPLE_ASSIGNMENT = "ch3-histeq"
-
-
-def _gid(cell):
-    return cell.metadata.get("nbgrader", {}).get("grade_id")
 
 
 def strip_markers(source: str) -> str:
@@ -34,15 +31,15 @@ def solved_notebook(course: Course, assignment: str, name: str):
     """The release with every solution cell filled in from the source (the reference)."""
     nb = release_notebook(course, assignment, name)
     source = nbformat.read(course.source(assignment) / f"{name}.ipynb", as_version=4)
-    answers = {_gid(c): strip_markers(c.source) for c in source.cells if c.metadata.get("nbgrader", {}).get("solution")}
+    answers = {grade_id(c): strip_markers(c.source) for c in source.cells if is_solution(c)}
     for cell in nb.cells:
-        if _gid(cell) in answers:
-            cell.source = answers[_gid(cell)]
+        if grade_id(cell) in answers:
+            cell.source = answers[grade_id(cell)]
     return nb
 
 
-def cell_by_id(nb, grade_id):
-    return next(c for c in nb.cells if _gid(c) == grade_id)
+def cell_by_id(nb, wanted):
+    return next(c for c in nb.cells if grade_id(c) == wanted)
 
 
 def write_submission(course: Course, student: str, assignment: str, name: str, nb=None, raw: bytes | None = None):
@@ -78,7 +75,7 @@ def make(course: Course, assignment: str = SAMPLE_ASSIGNMENT) -> list[str]:
     cell_by_id(edited, test_id).source = "pass"
     class_["mutant-test-edited"] = edited
     deleted = mutated()
-    deleted.cells = [c for c in deleted.cells if _gid(c) != test_id]
+    deleted.cells = [c for c in deleted.cells if grade_id(c) != test_id]
     class_["mutant-test-deleted"] = deleted
     loop = solved_notebook(course, assignment, name)
     cell_by_id(loop, mutant.grade_id).source = "while True:\n    pass"

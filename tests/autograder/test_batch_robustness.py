@@ -22,7 +22,7 @@ from autograder.grading import grade
 from .records import plain
 from autograder.grading.grade import (GRADER_FAILED, Submission, Unreadable, print_table, read_student_file,
                               read_timestamp, result_of, stage_files)
-from autograder.nbconfig import GradingSettings
+from autograder.settings import GradingSettings
 from autograder.paths import Course
 from autograder.qa.sample_class import release_notebook, solved_notebook, write_submission
 
@@ -214,8 +214,8 @@ def test_grade_prints_the_table_and_exits_1_on_a_grader_failure(fake_stages, mon
     fake_stages.submitted("a", ASSIGNMENT).mkdir(parents=True)
     monkeypatch.setattr(grade, "check_released", lambda *args: None)  # the fake course has no gradebook
     args = argparse.Namespace(course=str(fake_stages.root), assignment=ASSIGNMENT, student=None, jobs=1, db=None,
-                              profile="fast", timeout=None, max_notebook_bytes=grade.MAX_NOTEBOOK_BYTES,
-                              max_cells=grade.MAX_CELLS, no_sandbox=True, quiet=True)
+                              profile="fast", timeout=None, max_notebook_bytes=None,
+                              max_cells=None, bwrap=None, no_sandbox=True, quiet=True)
     with pytest.raises(SystemExit) as exit_:
         grade.run(args)
     assert exit_.value.code == 1

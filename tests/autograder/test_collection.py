@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from autograder.grading.kernel import StudentExecute
-from autograder.nbconfig import GradingSettings, make_config
+from autograder.nbconfig import make_config
+from autograder.settings import GradingSettings
 from autograder.paths import Course
 from autograder.grading.sanitise import RebuildFromRelease
 from autograder.qa.sample_class import cell_by_id, release_notebook, solved_notebook

@@ -102,7 +102,7 @@ def cycle(tmp_path_factory):
              cwd=course.root, env=env)
 
     # 3. Timestamps around the due date.
-    due = due_date(ASSIGNMENT)
+    due = due_date(course, ASSIGNMENT)
     for name, moment in [("late", due + timedelta(hours=36)), ("ontime", due - timedelta(hours=1))]:
         write_submission(course, name, ASSIGNMENT, NOTEBOOK, solved_notebook(course, ASSIGNMENT, NOTEBOOK))
         (course.submitted(name, ASSIGNMENT) / "timestamp.txt").write_text(stamp(moment))
@@ -177,7 +177,7 @@ def test_late_submission_loses_ten_percent_per_started_day(cycle, tmp_path):
         assert ontime.total_seconds_late == 0
         assert ontime.late_submission_penalty == 0
     rows = export_rows(course, tmp_path / "grades.csv")
-    assert rows["late"]["duedate"] == str(due_date(ASSIGNMENT))
+    assert rows["late"]["duedate"] == str(due_date(course, ASSIGNMENT))
     assert (float(rows["late"]["raw_score"]), float(rows["late"]["late_submission_penalty"]),
             float(rows["late"]["score"])) == (10.0, 2.0, 8.0)
     assert (float(rows["ontime"]["raw_score"]), float(rows["ontime"]["late_submission_penalty"]),

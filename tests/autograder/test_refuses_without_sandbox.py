@@ -11,9 +11,10 @@ pytestmark = pytest.mark.xdist_group("pipeline")
 
 
 def grade(course, *extra):
-    env = {**os.environ, "CVC_BWRAP": "/nonexistent/bwrap", "PATH": f"{os.path.dirname(sys.executable)}:/usr/bin:/bin"}
+    env = {**os.environ, "PATH": f"{os.path.dirname(sys.executable)}:/usr/bin:/bin"}
     return subprocess.run([sys.executable, "-m", "autograder", "grade", "ch3-histeq", "--student", "someone",
-                           "--profile", "fast", "--quiet", "--course", str(course.root), *extra],
+                           "--profile", "fast", "--quiet", "--course", str(course.root),
+                           "--bwrap", "/nonexistent/bwrap", *extra],
                           cwd=REPO, env=env, capture_output=True, text=True, timeout=600)
 
 
