@@ -24,7 +24,8 @@ Conventions (the same as ``scipy.ndimage`` with ``mode='constant'``, cval 0):
 """
 import numpy as np
 
-from ._validate import _as_image_and_kernel, _as_real_array, _check_choice, _check_positive
+from ._rounding import round_half_up
+from ._validate import as_matching_arrays, as_real_array, check_choice, check_positive, is_int
 
 MODES = ("constant",)
 SHAPES = ("same", "full")
@@ -99,6 +100,16 @@ def correlate(image, kernel, *, mode="constant", shape="same"):
     result : ndarray
         float64 for integer or boolean images; a floating image's dtype is kept.
 
+    See Also
+    --------
+    convolve : The same sum of products with the kernel rotated 180 degrees.
+    gaussian_blur : Correlation with a separable Gaussian kernel.
+
+    References
+    ----------
+    .. [1] Lecture notes, section 3.3.2, Eqs. (3.11)-(3.12) and Figures 3.7-3.8
+           (1-D and 2-D correlation with zero padding).
+
     Examples
     --------
     >>> correlate([0, 0, 1, 0, 0], [1, 2, 3]).tolist()
@@ -106,9 +117,9 @@ def correlate(image, kernel, *, mode="constant", shape="same"):
     >>> correlate([0, 0, 1, 0, 0], [1, 2, 3], shape="full").tolist()
     [0.0, 0.0, 3.0, 2.0, 1.0, 0.0, 0.0]
     """
-    image, kernel = _as_image_and_kernel(image, kernel)
-    _check_choice(mode, "mode", MODES)
-    _check_choice(shape, "shape", SHAPES)
+    image, kernel = as_matching_arrays(image, kernel)
+    check_choice(mode, "mode", MODES)
+    check_choice(shape, "shape", SHAPES)
     return _filter(image, kernel, shape, rotate=False)
 
 
@@ -139,6 +150,16 @@ def convolve(image, kernel, *, mode="constant", shape="same"):
     result : ndarray
         float64 for integer or boolean images; a floating image's dtype is kept.
 
+    See Also
+    --------
+    correlate : The sum of products without the rotation.
+    compose_kernels : One kernel for two convolutions in a row (associativity).
+
+    References
+    ----------
+    .. [1] Lecture notes, section 3.3.3, Eq. (3.13), Figure 3.9 (the impulse
+           response) and the table of properties (commutative, associative).
+
     Examples
     --------
     >>> convolve([0, 0, 1, 0, 0], [1, 2, 3]).tolist()
@@ -146,9 +167,9 @@ def convolve(image, kernel, *, mode="constant", shape="same"):
     >>> convolve([1, 2], [1, 1, 1], shape="full").tolist()
     [1.0, 3.0, 3.0, 2.0]
     """
-    image, kernel = _as_image_and_kernel(image, kernel)
-    _check_choice(mode, "mode", MODES)
-    _check_choice(shape, "shape", SHAPES)
+    image, kernel = as_matching_arrays(image, kernel)
+    check_choice(mode, "mode", MODES)
+    check_choice(shape, "shape", SHAPES)
     return _filter(image, kernel, shape, rotate=True)
 
 
@@ -169,16 +190,21 @@ def compose_kernels(first, second):
     kernel : (m1 + m2 - 1,) or (m1 + m2 - 1, n1 + n2 - 1) ndarray
         float64 (or the floating dtype of ``first``).
 
+    See Also
+    --------
+    convolve : Filtering with the composed kernel.
+
+    References
+    ----------
+    .. [1] Lecture notes, section 3.3.3, "Key Properties": associativity lets
+           successive filters be combined into one precomputed kernel.
+
     Examples
     --------
     >>> compose_kernels([1, 1], [1, 1]).tolist()
     [1.0, 2.0, 1.0]
     """
-    first = _as_real_array(first, "first")
-    second = _as_real_array(second, "second")
-    if first.ndim != second.ndim:
-        raise ValueError(f"second must have the same number of dimensions as first "
-                         f"({first.ndim}), got {second.ndim}")
+    first, second = as_matching_arrays(first, second, names=("first", "second"))
     return _filter(first, second, "full", rotate=True)
 
 
@@ -203,6 +229,10 @@ def gaussian_kernel(sigma, *, truncate=4.0, ndim=2):
     kernel : ndarray of float64
         Shape ``(2r + 1,)`` or ``(2r + 1, 2r + 1)``, summing to 1.
 
+    See Also
+    --------
+    gaussian_blur : Smoothing with this kernel in two 1-D passes.
+
     Examples
     --------
     >>> gaussian_kernel(1.0, ndim=1).shape
@@ -211,11 +241,12 @@ def gaussian_kernel(sigma, *, truncate=4.0, ndim=2):
     >>> w.shape, round(float(w.sum()), 12), bool(w[1, 1] == w.max())
     ((3, 3), 1.0, True)
     """
-    sigma = _check_positive(sigma, "sigma")
-    truncate = _check_positive(truncate, "truncate")
-    if isinstance(ndim, (bool, np.bool_)) or ndim not in (1, 2):
+    sigma = check_positive(sigma, "sigma")
+    truncate = check_positive(truncate, "truncate")
+    if not is_int(ndim) or ndim not in (1, 2):
         raise ValueError(f"ndim must be 1 or 2, got {ndim!r}")
-    radius = int(truncate * sigma + 0.5)
+    # scipy's radius int(truncate * sigma + 0.5): the product rounded half up.
+    radius = int(round_half_up(truncate * sigma))
     offsets = np.arange(-radius, radius + 1, dtype=np.float64)
     profile = np.exp(-0.5 * (offsets / sigma) ** 2)
     profile /= profile.sum()
@@ -244,13 +275,18 @@ def gaussian_blur(image, sigma, *, truncate=4.0):
     smoothed : (M, N) ndarray
         float64 for integer or boolean images; a floating image's dtype is kept.
 
+    See Also
+    --------
+    gaussian_kernel : The kernel of each pass.
+    correlate : The sum of products of each pass.
+
     Examples
     --------
     >>> out = gaussian_blur(np.ones((5, 5)), 0.5, truncate=2.0)
     >>> round(float(out[2, 2]), 12), bool(out[0, 0] < out[0, 2] < 1)
     (1.0, True)
     """
-    image = _as_real_array(image, "image", ndims=(2,))
+    image = as_real_array(image, "image", ndims=(2,))
     profile = gaussian_kernel(sigma, truncate=truncate, ndim=1)
     down_columns = _filter(image, profile[:, np.newaxis], "same", rotate=False)
     return _filter(down_columns, profile[np.newaxis, :], "same", rotate=False)

@@ -8,7 +8,8 @@ stretching (section 3.2.1) is quantisation over the image's own range.
 """
 import numpy as np
 
-from ._validate import _as_intensity_image, _check_interval, _check_levels
+from ._rounding import round_half_up
+from ._validate import as_intensity_image, check_interval, check_levels
 
 
 def _level_dtype(levels):
@@ -20,7 +21,7 @@ def _nearest_levels(values, levels, low, high):
     """Nearest of L evenly spaced levels on [low, high], ties half up, saturating outside."""
     clipped = np.clip(values.astype(np.float64), low, high)
     scaled = (clipped - low) / (high - low) * (levels - 1)
-    return np.floor(scaled + 0.5).astype(_level_dtype(levels))
+    return round_half_up(scaled).astype(_level_dtype(levels))
 
 
 def _quantize_kernel(image, levels, low, high):
@@ -56,6 +57,16 @@ def quantize(image, *, levels, value_range=(0.0, 1.0)):
         Levels ``0 .. L-1`` as the smallest unsigned integer dtype that holds
         L - 1: uint8 for L <= 256, uint16 for L <= 65536.
 
+    See Also
+    --------
+    solutions._rounding.round_half_up : The rounding rule of the reference.
+    solutions.point_ops.stretch_contrast : Quantisation over the image's own range.
+
+    References
+    ----------
+    .. [1] Lecture notes, section 2.6.1 and Figure 2.20 (sampling and
+           quantisation); section 3.1, quantisation to the integers 0 .. 255.
+
     Examples
     --------
     >>> quantize([[0.0, 0.2, 0.5, 1.0]], levels=4).tolist()
@@ -63,7 +74,7 @@ def quantize(image, *, levels, value_range=(0.0, 1.0)):
     >>> quantize([[0.0, 0.5, 1.0]], levels=256).dtype
     dtype('uint8')
     """
-    image = _as_intensity_image(image, ndims=(1, 2, 3))
-    levels = _check_levels(levels)
-    low, high = _check_interval(value_range, "value_range")
+    image = as_intensity_image(image, ndims=(1, 2, 3))
+    levels = check_levels(levels)
+    low, high = check_interval(value_range, "value_range")
     return _quantize_kernel(image, levels, low, high)

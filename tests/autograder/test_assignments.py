@@ -12,7 +12,7 @@ from autograder import ledger
 from autograder.build import assignments
 from autograder.exercise import build_notebook
 from autograder.grade import result_of
-from autograder.mutants import catalogue, no_visible_passing
+from autograder.mutants import Mutant, catalogue, function_spans, no_visible_passing
 from autograder.paths import EXERCISES
 from autograder.sample_class import cell_by_id, release_notebook, solved_notebook, write_submission
 
@@ -105,6 +105,40 @@ def test_each_exercise_has_a_mutant_passing_the_visible_check(assignment):
             mine = [m for m in mutants if m.grade_id == spec.solution_id]
             assert mine, f"{spec.solution_id} has no mutant"
             assert any(m.passes_visible for m in mine) or spec.solution_id in excused, spec.solution_id
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_every_mutant_is_one_edit_inside_its_function(assignment):
+    cells = {}
+    for md in sorted((EXERCISES / assignment).glob("*.md")):
+        for cell in build_notebook(md, assignment).notebook.cells:
+            if cell.metadata.get("nbgrader", {}).get("solution"):
+                cells[cell.metadata["nbgrader"]["grade_id"]] = cell.source
+    for mutant in catalogue(assignment):
+        source = cells[mutant.grade_id]
+        mutated = mutant.apply(source)
+        (start, end), _ = function_spans(source, mutant.function)
+        # Everything outside the named function is untouched, and the result still parses.
+        assert mutated[:start] == source[:start], mutant.name
+        assert mutated[len(mutated) - (len(source) - end):] == source[end:], mutant.name
+        assert mutated != source and compile(mutated, mutant.name, "exec"), mutant.name
+
+
+def test_a_mutant_edits_only_the_body_of_its_function():
+    nb = build_notebook(EXERCISES / "ch3-histeq" / "histogram_equalisation.md", "ch3-histeq").notebook
+    source = next(c.source for c in nb.cells if c.metadata.get("nbgrader", {}).get("grade_id") == "equalize-histogram")
+    # The text is in the cell (in equalize_histogram's own body), but not in the named helper.
+    outside = Mutant("outside", "equalize-histogram", "_equalization_columns",
+                     "check_levels_fit(levels, image.dtype)", "pass", passes_visible=False)
+    with pytest.raises(ValueError, match="0 times"):
+        outside.apply(source)
+    # equalize_histogram's own body does not include the helpers nested in it.
+    nested = Mutant("nested", "equalize-histogram", "equalize_histogram",
+                    "round_half_up(scaled)", "np.round(scaled)", passes_visible=False)
+    with pytest.raises(ValueError, match="0 times"):
+        nested.apply(source)
+    with pytest.raises(ValueError, match="definitions of 'no_such_function'"):
+        Mutant("missing", "equalize-histogram", "no_such_function", "x", "y", passes_visible=False).apply(source)
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
