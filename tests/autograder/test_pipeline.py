@@ -116,7 +116,8 @@ def test_scan_positive_control_finds_the_source(released_course, tmp_path):
     # The source notebook holds the inlined reference: the same scan must flag it.
     assert scan([released_course.source(ASSIGNMENT)])
     canary = tmp_path / "canary.html"
-    window = next(iter(reference_windows()))
+    # Markup is stripped before matching, so the canary is a window that holds no "<" or ">".
+    window = next(w for w in reference_windows() if "<" not in w and ">" not in w)
     canary.write_text("<pre><span>" + window.replace("(", "&#40;") + "</span></pre>")
     assert scan([tmp_path])
     secret = tmp_path / "secret.ipynb"
