@@ -7,11 +7,13 @@ parts:
         sections:
           - file: book/ch3/representing-images
           - file: book/ch3/point-operations
-          - file: book/ch3/histogram-shape
-          - file: book/ch3/histogram-equalisation
-          - file: book/ch3/local-global-operations
+            sections:
+              - file: book/ch3/histogram-shape
+              - file: book/ch3/histogram-equalisation
+              - file: book/ch3/local-global-operations
           - file: book/ch3/linear-filtering
-          - file: book/ch3/convolution
+            sections:
+              - file: book/ch3/convolution
           - file: book/ch3/review
   - caption: Appendices
     chapters:

@@ -134,3 +134,125 @@ def test_pages_load_nothing_from_a_cdn(built_book):
         # (sphinx-thebe names its script URL in an inline config, but with launch
         # buttons off nothing ever loads it: only real loads are checked here.)
         assert "cdn.jsdelivr" not in raw, path.name
+
+
+# --- Library claims stated on the pages (checked here as well as in executed cells) ---
+
+def _rng():
+    import numpy as np
+    return np.random.default_rng(8)
+
+
+@pytest.mark.parametrize("shape", [(2, 2), (4, 4), (3, 4), (4, 3), (2, 5), (3, 3)])
+def test_opencv_default_anchor_is_scipys_origin(shape):
+    # linear-filtering.md: filter2D's default anchor (-1, -1) is the centre k // 2, as in
+    # scipy, even kernels included; only the default border differs (REFLECT_101 = 'mirror').
+    import cv2
+    import numpy as np
+    from scipy import ndimage
+    rng = _rng()
+    image, kernel = rng.normal(size=(9, 11)), rng.normal(size=shape)
+    zero = cv2.filter2D(image, -1, kernel, borderType=cv2.BORDER_CONSTANT)
+    assert np.allclose(zero, ndimage.correlate(image, kernel, mode="constant"))
+    default = cv2.filter2D(image, -1, kernel)
+    assert np.allclose(default, ndimage.correlate(image, kernel, mode="mirror"))
+    assert not np.allclose(default, ndimage.correlate(image, kernel, mode="constant"))
+
+
+def test_symmetric_kernels_agree_only_for_odd_sizes():
+    # convolution.md: a kernel unchanged by the half turn gives correlation = convolution
+    # for odd sizes only; [1, 1] and the 2 x 2 box differ (scipy's origin for even kernels).
+    import numpy as np
+    from scipy import ndimage
+    rng = _rng()
+    line, square = rng.normal(size=12), rng.normal(size=(7, 8))
+    assert not np.allclose(ndimage.correlate(line, [1.0, 1.0], mode="constant"),
+                           ndimage.convolve(line, [1.0, 1.0], mode="constant"))
+    assert not np.allclose(ndimage.correlate(square, np.ones((2, 2)), mode="constant"),
+                           ndimage.convolve(square, np.ones((2, 2)), mode="constant"))
+    gauss = np.exp(-np.arange(-2, 3) ** 2 / 2.0)
+    for kernel, image in [(np.ones((3, 3)), square), (np.outer(gauss, gauss), square), (gauss, line)]:
+        assert np.array_equal(ndimage.correlate(image, kernel, mode="constant"),
+                              ndimage.convolve(image, kernel, mode="constant"))
+
+
+def test_border_mode_names_across_libraries():
+    # convolution.md's border table: scipy modes against numpy's pad and OpenCV's borders.
+    import cv2
+    import numpy as np
+    from scipy import ndimage
+    row = np.array([1.0, 2.0, 3.0, 4.0])
+    table = {"constant": ("constant", cv2.BORDER_CONSTANT), "reflect": ("symmetric", cv2.BORDER_REFLECT),
+             "nearest": ("edge", cv2.BORDER_REPLICATE), "mirror": ("reflect", cv2.BORDER_REFLECT_101),
+             "wrap": ("wrap", cv2.BORDER_WRAP)}
+    for mode, (np_mode, cv_border) in table.items():
+        before = ndimage.correlate(row, [1.0, 0, 0, 0, 0], mode=mode)[:2]
+        after = ndimage.correlate(row, [0, 0, 0, 0, 1.0], mode=mode)[-2:]
+        scipy_ext = np.concatenate([before, row, after])
+        assert np.array_equal(scipy_ext, np.pad(row, 2, mode=np_mode)), mode
+        cv_ext = cv2.copyMakeBorder(row[None, :], 0, 0, 2, 2, cv_border, value=0)[0]
+        assert np.array_equal(scipy_ext, cv_ext), mode
+
+
+def test_template_matching_library_equivalences():
+    # convolution.md: skimage's match_template is OpenCV's TM_CCOEFF_NORMED, and the
+    # normalised correlation built from scipy correlations is TM_CCORR_NORMED.
+    import cv2
+    import numpy as np
+    from scipy import ndimage
+    from skimage import data, feature
+    photo = data.camera()[::2, ::2].astype(float) / 255
+    h, w = 30, 25
+    template = photo[40:40 + h, 95:95 + w]
+    sk = feature.match_template(photo, template)
+    cv = cv2.matchTemplate(photo.astype(np.float32), template.astype(np.float32), cv2.TM_CCOEFF_NORMED)
+    assert np.allclose(sk, cv, atol=1e-4)
+    raw = ndimage.correlate(photo, template, mode="constant")
+    norm = np.sqrt(ndimage.correlate(photo ** 2, np.ones_like(template), mode="constant"))
+    ncc = raw / (np.linalg.norm(template) * np.maximum(norm, 1e-12))
+    ccorr = cv2.matchTemplate(photo.astype(np.float32), template.astype(np.float32), cv2.TM_CCORR_NORMED)
+    assert np.allclose(ncc[h // 2:h // 2 + ccorr.shape[0], w // 2:w // 2 + ccorr.shape[1]], ccorr, atol=1e-4)
+    assert np.unravel_index(np.argmax(sk), sk.shape) == (40, 95)
+
+
+def test_moon_is_mid_gray_and_low_contrast():
+    # histogram-equalisation.md: "not a dark image ... mean about 0.44 ... 96 to 123".
+    import numpy as np
+    from skimage import data
+    moon = data.moon()
+    assert round(moon.mean() / 255, 2) == 0.44
+    assert np.percentile(moon, [5, 95]).tolist() == [96.0, 123.0]
+
+
+def test_student_pages_carry_no_extraction_remarks():
+    # Remarks on the notes' lost equations belong in the instructor guide only.
+    for path in sorted((REPO / "book" / "ch3").glob("*.md")) + [REPO / "book" / "conventions.md",
+                                                                 REPO / "book" / "intro.md"]:
+        text = path.read_text().lower()
+        for phrase in ("extraction", "were lost", "was lost", "lost in", "lost the"):
+            assert phrase not in text, (path.name, phrase)
+    assert "extraction" in (REPO / "book" / "instructors.md").read_text()
+
+
+def test_toc_nests_subsections_and_titles_carry_numbers():
+    import yaml
+    toc = yaml.safe_load((REPO / "_toc.yml").read_text())
+    chapter = toc["parts"][0]["chapters"][0]
+    by_file = {s["file"]: s for s in chapter["sections"]}
+    nested = [s["file"] for s in by_file["book/ch3/point-operations"]["sections"]]
+    assert nested == ["book/ch3/histogram-shape", "book/ch3/histogram-equalisation",
+                      "book/ch3/local-global-operations"]
+    for path in (REPO / "book" / "ch3").glob("*.md"):
+        title = next(line for line in path.read_text().splitlines() if line.startswith("# "))
+        assert re.match(r"# (Chapter )?3(\.\d+)*[\s–]", title), (path.name, title)
+
+
+def test_default_border_modes_named_in_the_book():
+    # conventions.md / convolution.md: scipy's own default is 'reflect'; scikit-image's
+    # edge filters use 'reflect'.
+    import inspect
+    from scipy import ndimage
+    from skimage import filters
+    assert inspect.signature(ndimage.correlate).parameters["mode"].default == "reflect"
+    assert inspect.signature(ndimage.convolve).parameters["mode"].default == "reflect"
+    assert inspect.signature(filters.sobel).parameters["mode"].default == "reflect"
