@@ -57,14 +57,19 @@ class BuiltNotebook:
     tests: list
 
 
-def load_cases(folder: Path) -> ModuleType | None:
-    path = folder / "cases.py"
+def exercise_module(folder: Path, stem: str) -> ModuleType | None:
+    """An assignment's own ``<stem>.py`` (``cases``, ``mutants``), loaded by path, or None."""
+    path = folder / f"{stem}.py"
     if not path.exists():
         return None
-    spec = importlib.util.spec_from_file_location(f"cvc_cases_{folder.name.replace('-', '_')}", path)
+    spec = importlib.util.spec_from_file_location(f"cvc_{stem}_{folder.name.replace('-', '_')}", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def load_cases(folder: Path) -> ModuleType | None:
+    return exercise_module(folder, "cases")
 
 
 def _function_name(source: str) -> str:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import builtins
+import functools
 import importlib
 import inspect
 from dataclasses import dataclass, field
@@ -26,20 +27,17 @@ class _Module:
     bindings: dict = field(default_factory=dict)
 
 
-_cache: dict[str, _Module] = {}
-
-
+@functools.lru_cache(maxsize=None)
 def _load(module_name: str) -> _Module:
-    if module_name not in _cache:
-        module = importlib.import_module(module_name)
-        source = inspect.getsource(module)
-        tree = ast.parse(source)
-        parsed = _Module(module_name, tree, source)
-        for index, stmt in enumerate(tree.body):
-            for name in _bound_names(stmt):
-                parsed.bindings[name] = (index, stmt)
-        _cache[module_name] = parsed
-    return _cache[module_name]
+    """A ``solutions`` module's parsed source (parsed once per process; it does not change during a build)."""
+    module = importlib.import_module(module_name)
+    source = inspect.getsource(module)
+    tree = ast.parse(source)
+    parsed = _Module(module_name, tree, source)
+    for index, stmt in enumerate(tree.body):
+        for name in _bound_names(stmt):
+            parsed.bindings[name] = (index, stmt)
+    return parsed
 
 
 def _bound_names(stmt: ast.stmt) -> list[str]:

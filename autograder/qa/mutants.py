@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import ast
-import importlib.util
 from dataclasses import dataclass
 
+from autograder.authoring.exercise import exercise_module
 from autograder.paths import EXERCISES
 
 
@@ -73,11 +73,7 @@ def function_spans(source: str, function: str):
 
 
 def _module(assignment: str):
-    path = EXERCISES / assignment / "mutants.py"
-    spec = importlib.util.spec_from_file_location(f"cvc_mutants_{assignment.replace('-', '_')}", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return exercise_module(EXERCISES / assignment, "mutants")
 
 
 def catalogue(assignment: str) -> list[Mutant]:
