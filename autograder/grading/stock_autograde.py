@@ -46,10 +46,12 @@ class GradeThroughPipeline(NbGraderPreprocessor):
         return nbformat.read(path, as_version=4), resources
 
     def _grade(self, course: Course, info: dict) -> None:
-        cmd = [sys.executable, "-m", "autograder", "grade", info["assignment"], "--student", info["student"],
-               "--course", str(course.root), "--quiet"]
+        # "--x=value": an id that starts with "-" stays a value, never an option.
+        cmd = [sys.executable, "-m", "autograder", "grade", f"--student={info['student']}",
+               f"--course={course.root}", "--quiet"]
         if info.get("db_url") and info["db_url"] != course.db_url:
-            cmd += ["--db", info["db_url"]]
+            cmd += [f"--db={info['db_url']}"]
+        cmd += ["--", info["assignment"]]
         env = {k: v for k, v in os.environ.items() if k != "NBGRADER_EXECUTION"}
         proc = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True, timeout=self.timeout)
         self.log.info("%s\n%s", " ".join(cmd), proc.stdout)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from pathlib import Path
 
 from .records import plain
@@ -16,10 +17,11 @@ from autograder.grading.grade import result_of
 
 SNAPSHOTS = Path(__file__).parent / "snapshots"
 
-# Floods keep the kernel busy sending output until the grader stops listening; whether
-# the cell also reaches its timeout first depends on the machine's load. Their score
-# and every case verdict are compared; only that one reason is not.
-LOAD_DEPENDENT = {"x-comm-flood": "timed out after", "x-display-update-flood": "timed out after"}
+# Whether a heavy attack (a flood, a huge print, a late program) also reaches its
+# cell's wall-clock limit depends on the machine's load, so these reasons are left
+# out of the comparison; scores and every case verdict are still compared, and the
+# hostile suite checks each attack's own reason separately.
+LOAD_DEPENDENT = re.compile(r"cell \d+ timed out after \d+ s|the notebook ran out of time")
 
 
 def verdicts(course, assignment: str, students: list[str]) -> dict:
@@ -41,17 +43,26 @@ def verdicts(course, assignment: str, students: list[str]) -> dict:
     return out
 
 
-def _comparable(student: str, data: dict | None) -> dict | None:
+def _comparable(data: dict | None) -> dict | None:
     """``data`` without the reasons that depend on the machine's load (see LOAD_DEPENDENT)."""
-    skip = LOAD_DEPENDENT.get(student)
-    if data is None or skip is None:
-        return data
+    if data is None:
+        return None
 
     def keep(reasons):
-        return [r for r in reasons if skip not in r]
+        return [r for r in reasons if not LOAD_DEPENDENT.search(r)]
 
     return {**data, "reasons": keep(data["reasons"]),
             "notebooks": {nb: {**e, "reasons": keep(e["reasons"])} for nb, e in data["notebooks"].items()}}
+
+
+def _differences(expected, got, where="") -> list[str]:
+    """Each leaf that differs, as ``path: expected -> got``."""
+    if isinstance(expected, dict) and isinstance(got, dict):
+        return [d for k in sorted(set(expected) | set(got), key=str)
+                for d in _differences(expected.get(k), got.get(k), f"{where}/{k}")]
+    if isinstance(expected, list) and isinstance(got, list) and len(expected) == len(got):
+        return [d for i, (e, g) in enumerate(zip(expected, got)) for d in _differences(e, g, f"{where}[{i}]")]
+    return [] if expected == got else [f"{where}: {expected!r} -> {got!r}"]
 
 
 def assert_matches(name: str, got: dict) -> None:
@@ -60,6 +71,6 @@ def assert_matches(name: str, got: dict) -> None:
         path.write_text(json.dumps(got, indent=1, sort_keys=True) + "\n")
     expected = json.loads(path.read_text())
     changed = sorted(s for s in set(expected) | set(got)
-                     if _comparable(s, expected.get(s)) != _comparable(s, got.get(s)))
-    assert not changed, f"verdicts changed for {changed}: e.g. {changed[0]}:\n" \
-        f"expected {json.dumps(expected.get(changed[0]), indent=1)}\ngot {json.dumps(got.get(changed[0]), indent=1)}"
+                     if _comparable(expected.get(s)) != _comparable(got.get(s)))
+    report = [f"{s}{d}" for s in changed for d in _differences(_comparable(expected.get(s)), _comparable(got.get(s)))]
+    assert not changed, f"verdicts changed for {changed}:\n" + "\n".join(report[:40])

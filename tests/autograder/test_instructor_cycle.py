@@ -194,7 +194,7 @@ def test_stock_autograde_runs_the_same_pipeline(cycle):
     executed = course.executed("ontime", ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
     executed.unlink()
     log = nbgrader("autograde", ASSIGNMENT, "--student=ontime", "--force", cwd=course.root, env=env)
-    assert "autograder grade ch3-histeq --student ontime" in log
+    assert "autograder grade --student=ontime" in log
     assert records.exists() and executed.exists()  # written by our pipeline's worker, not by nbgrader
     after = result_of(course, ASSIGNMENT, "ontime")
     assert (after.auto_score, after.auto_max) == (before.auto_score, before.auto_max) == (10, 10)
