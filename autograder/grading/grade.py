@@ -495,9 +495,25 @@ def summarise(course: Course, assignment: str, student: str, result: StudentResu
 
 def print_table(course: Course, assignment: str, names: list[str], *, sandboxed: bool,
                 db_url: str | None = None, out=None) -> None:
+    from autograder.reporting.numbers import points  # display only: 4.64, never 4.640000000000001
+
     out = out or sys.stdout  # looked up now, not at import (a redirected stdout is honoured)
     title = f"{assignment}: autograded scores" + (" (sandboxed)" if sandboxed else "  [UNSANDBOXED]")
     print(title, file=out)
+    try:  # the denominator: the table's autograded maximum, not the export's total
+        with Gradebook(db_url or course.db_url) as gb:
+            cells = [(c.cell_type, c.max_score) for nb in gb.find_assignment(assignment).notebooks
+                     for c in nb.grade_cells]
+    except Exception:  # no gradebook or no release in it: the rows say why
+        cells = []
+    if cells:
+        auto = sum(m for kind, m in cells if kind == "code")
+        hand = sum(m for kind, m in cells if kind != "code")
+        note = f"score: autograded points only (out of {points(auto)})"
+        if hand:
+            note += (f"; written answers add {points(hand)} points graded by hand "
+                     f"(the export's max_score is {points(auto + hand)})")
+        print(note, file=out)
     rows = []
     for name in names:
         try:
@@ -509,7 +525,7 @@ def print_table(course: Course, assignment: str, names: list[str], *, sandboxed:
         if result.manual_pending:
             reason += f"; {result.manual_pending} written answer(s) to grade by hand"
         score = "-" if GRADER_FAILED in result.reasons and not result.auto_max else \
-            f"{result.auto_score:g}/{result.auto_max:g}"
+            f"{points(result.auto_score)}/{points(result.auto_max)}"
         rows.append((name, score, reason))
     width = max([len(r[0]) for r in rows] + [7])
     print(f"{'student':<{width}}  {'score':>7}  reason", file=out)

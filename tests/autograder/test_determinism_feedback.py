@@ -113,7 +113,7 @@ def test_feedback_scan_positive_control(two_courses):
 def test_feedback_shows_scores_verdicts_and_visible_messages(two_courses):
     serial, _, _ = two_courses
     page = (serial.feedback("mutant", ASSIGNMENT) / "histogram_equalisation.html").read_text()
-    assert "equalize-histogram-check: 4.36 / 6" in page
+    assert "Part B · <code>equalize_histogram</code>: 4.36 / 6" in page
     assert "rounding tie" in page and "values differ" in page
     assert "OK: every gray level of the example maps as expected" in page
     invalid = (serial.feedback("invalid-json", ASSIGNMENT) / "histogram_equalisation.html").read_text()
