@@ -66,6 +66,8 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.HTMLExporter.sanitize_html = True
     # Late work: the due date is in the gradebook; see autograder/grading/late.py.
     c.AssignLatePenalties.plugin_class = PerDayPenalty
+    # Formgrader's "Generate feedback" and stock generate_feedback write our pages.
+    c.GenerateFeedback.exporter_class = "autograder.reporting.feedback.FeedbackExporter"
     c.Autograde.sanitize_preprocessors = STOCK_AUTOGRADE_SANITIZE
     c.Autograde.autograde_preprocessors = STOCK_AUTOGRADE_STAGES
     if settings.db_url:
@@ -91,8 +93,10 @@ from autograder.paths import Course
 
 configure(c, Course.at(Path(__file__).resolve().parent))
 
-# Grading limits for this course (see autograder/settings.py for each one), e.g.
+# Your own settings go below; `build` keeps this file once it exists. For example
+# grading limits (see autograder/settings.py for each one) and the exchange:
 # c.GradingLimits.cell_timeout = 120
+# c.Exchange.root = "/srv/nbgrader/exchange"
 '''
 
 
