@@ -12,7 +12,7 @@ from traitlets.config import Config
 from autograder.grading.formgrader_safety import NeutraliseActiveContent
 from autograder.grading.kernel import StudentExecute
 from autograder.grading.late import PerDayPenalty
-from autograder.grading.stock_autograde import GradeThroughPipeline
+from autograder.grading.stock_autograde import GradeThroughPipeline, preflight
 from autograder.paths import Course
 from autograder.settings import GradingSettings
 from autograder.grading.sanitise import RebuildFromRelease, ReplayExecuted, StubClearSolutions
@@ -68,6 +68,7 @@ def configure(c: Config, course: Course, settings: GradingSettings = GradingSett
     c.AssignLatePenalties.plugin_class = PerDayPenalty
     # Formgrader's "Generate feedback" and stock generate_feedback write our pages.
     c.GenerateFeedback.exporter_class = "autograder.reporting.feedback.FeedbackExporter"
+    c.Autograde.pre_convert_hook = preflight
     c.Autograde.sanitize_preprocessors = STOCK_AUTOGRADE_SANITIZE
     c.Autograde.autograde_preprocessors = STOCK_AUTOGRADE_STAGES
     if settings.db_url:

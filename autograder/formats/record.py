@@ -3,7 +3,7 @@
 Every stage of grading adds to one :class:`GradingRecord`, which travels in
 memory (in nbgrader's ``resources`` while a notebook is processed, then back
 from the worker process) and is written once, when the submission's grades are
-saved, to ``COURSE/grading/records/<assignment>/<student>.json``. The table,
+saved, to ``COURSE/grading/records/<assignment>/<student>/record.json``. The table,
 feedback, the report and the tests read it with :func:`read`.
 
 A :class:`Reason` has a *kind* from the fixed set :class:`Kind` and a text. The
@@ -71,14 +71,28 @@ class TestResult:
     visible_images: list[str] = field(default_factory=list)
 
 
+# A submission can make thousands of distinct reasons (one per dropped attachment):
+# the record keeps the first ones and says how many more there were.
+MAX_REASONS = 200
+
+
 @dataclass
 class NotebookRecord:
     reasons: list[Reason] = field(default_factory=list)
     tests: dict[str, TestResult] = field(default_factory=dict)
+    more_reasons: int = 0  # reasons beyond MAX_REASONS, counted but not kept
+
+    def __post_init__(self):
+        self._texts = {r.text for r in self.reasons}  # not a field: never written
 
     def add(self, kind: Kind, text: str) -> None:
-        if all(r.text != text for r in self.reasons):
-            self.reasons.append(Reason(Kind(kind), text))
+        if text in self._texts:
+            return
+        if len(self.reasons) >= MAX_REASONS:
+            self.more_reasons += 1
+            return
+        self._texts.add(text)
+        self.reasons.append(Reason(Kind(kind), text))
 
 
 @dataclass
@@ -109,19 +123,22 @@ class GradingRecord:
         for name, nb in data["notebooks"].items():
             tests = {tid: TestResult(**{**t, "cases": [CaseResult(**c) for c in t["cases"]]})
                      for tid, t in nb["tests"].items()}
-            notebooks[name] = NotebookRecord([Reason(Kind(r["kind"]), r["text"]) for r in nb["reasons"]], tests)
+            notebooks[name] = NotebookRecord([Reason(Kind(r["kind"]), r["text"]) for r in nb["reasons"]], tests,
+                                             nb.get("more_reasons", 0))
         return cls(data["assignment"], data["student"], notebooks)
 
 
 def path_of(course, assignment: str, student: str) -> Path:
-    return course.root / "grading" / "records" / assignment / f"{student}.json"
+    # A folder per student: its name is the student's folder name, which exists, so
+    # it is never too long (a suffix on a 250-byte id would be).
+    return course.root / "grading" / "records" / assignment / student / "record.json"
 
 
 def write(course, record: GradingRecord) -> None:
     """Replace the submission's record (atomically: a reader never sees half of one)."""
     path = path_of(course, record.assignment, record.student)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".tmp{os.getpid()}")
+    tmp = path.with_name(f"record.tmp{os.getpid()}")
     tmp.write_text(record.to_json())
     os.replace(tmp, path)
 

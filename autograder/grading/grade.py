@@ -311,6 +311,7 @@ def save_grades(sub: Submission) -> None:
     # notebook whole, so nbgrader's own sanitising pass has nothing left to do.
     config.Autograde.sanitize_preprocessors = []
     config.Autograde.autograde_preprocessors = REPLAY_STAGES
+    config.Autograde.pre_convert_hook = None  # the staged copy was checked when it was staged
     missing = [n for n in release_notebooks(sub.course, sub.assignment)
                if not (sub.course.executed(sub.student, sub.assignment) / f"{n}.ipynb").exists()]
     if missing:
@@ -327,6 +328,7 @@ STAGES = WORKER_STAGES + WRITER_STAGES
 
 
 GRADER_FAILED = "the grader failed on this submission (no score was saved); see the log"
+GLOB_CHARACTERS = set("*?[]")
 
 
 def run_worker_stages(sub: Submission) -> tuple[str | None, GradingRecord]:
@@ -406,6 +408,18 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
         check_available(settings.bwrap)
     subs = {name: Submission(course, assignment, name, settings) for name in names}
     failures: dict[str, str | None] = {}
+    for name in [n for n in names if GLOB_CHARACTERS & set(n)]:
+        # nbgrader takes a student id for a glob pattern: "a*" would also grade (and, on
+        # failure, delete) every student whose id starts with "a". Not graded, and says why.
+        refused = subs.pop(name)
+        refused.reason(WHOLE_SUBMISSION, Kind.GRADER, GRADER_FAILED)
+        failures[name] = f"the student id {name!r} holds one of {''.join(sorted(GLOB_CHARACTERS))}, " \
+                         "which nbgrader reads as a pattern: rename the folder"
+        try:
+            records.write(course, refused.record)
+        except OSError:
+            pass  # the failure above is still printed and makes `grade` exit 1
+        names = [n for n in names if n != name]
     bar = tqdm(total=len(names), desc=f"grading {assignment}", unit="nb", disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
 
@@ -416,7 +430,10 @@ def grade_all(course: Course, assignment: str, names: list[str], settings: Gradi
         failure, subs[name].record = outcome
         if failure is None:
             failure = run_writer_stages(subs[name])
-        records.write(course, subs[name].record)
+        try:
+            records.write(course, subs[name].record)
+        except OSError:  # the grades are saved; only what feedback shows is missing
+            failure = (failure or "") + "its grading record could not be written:\n" + traceback.format_exc(limit=2)
         failures[name] = failure
         bar.update(1)
         bar.set_postfix(failed=sum(v is not None for v in failures.values()))

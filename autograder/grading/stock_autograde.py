@@ -58,3 +58,52 @@ class GradeThroughPipeline(NbGraderPreprocessor):
         if proc.returncode != 0:
             raise PipelineFailed(f"`{' '.join(cmd[1:])}` failed (exit {proc.returncode}):\n"
                                  f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+
+
+class StockAutogradeRefused(BaseException):
+    """nbgrader's own autograde must not read this submission; the message says what to run.
+
+    A BaseException: nbgrader logs and ignores an ``Exception`` from its
+    pre-convert hook, while this one stops the run before any notebook is read
+    (formgrader shows it as the button's error; the gradebook is untouched).
+    """
+
+
+def preflight(assignment=None, student=None, notebooks=()):
+    """``Autograde.pre_convert_hook``: refuse files nbgrader would read unguarded.
+
+    nbgrader opens each submitted notebook and ``timestamp.txt`` itself before any
+    preprocessor runs, with a plain ``open``: a FIFO would hang it, a link to a
+    device would be read without end, and a broken notebook fails its run. So they
+    are checked first, as ``grade`` checks them; ``grade`` handles every such
+    submission (as the blank release, with a reason).
+    """
+    from autograder.grading.grade import Unreadable, _open_dir, notebook_problem_in, read_student_file
+    from autograder.settings import GradingSettings
+
+    limits = GradingSettings()
+    for path in notebooks:
+        folder, name = os.path.split(path)
+        problem = None
+        try:
+            fd = _open_dir(folder)
+        except Unreadable as exc:
+            problem = f"its folder {exc}"
+        else:
+            try:
+                problem = notebook_problem_in(read_student_file(fd, name, limits.max_notebook_bytes),
+                                              limits.max_cells)
+                try:
+                    read_student_file(fd, "timestamp.txt", 256)
+                except Unreadable as exc:
+                    if str(exc) != "is missing":
+                        problem = f"timestamp.txt {exc}"
+            except Unreadable as exc:
+                problem = f"{name} {exc}"
+            finally:
+                os.close(fd)
+        if problem:
+            raise StockAutogradeRefused(
+                f"{folder}: {problem}. nbgrader's own autograde cannot read this submission safely; "
+                f"grade it with `python -m autograder grade {assignment} --student <id>`, which grades it "
+                "as the blank release and records why.")

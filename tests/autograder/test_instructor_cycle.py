@@ -27,6 +27,7 @@ import nbformat
 import pytest
 from nbgrader.api import Gradebook
 
+from autograder.formats.record import path_of
 from autograder.grading.grade import result_of
 from autograder.grading.late import due_date
 from autograder.nbconfig import COURSE_ID
@@ -189,7 +190,7 @@ def test_stock_autograde_runs_the_same_pipeline(cycle):
     """Formgrader's autograde button and `nbgrader autograde` grade through `grade`, sandbox and all."""
     course, env = cycle["course"], cycle["env"]
     before = result_of(course, ASSIGNMENT, "ontime")
-    records = course.root / "grading" / "records" / ASSIGNMENT / "ontime.json"
+    records = path_of(course, ASSIGNMENT, "ontime")
     records.unlink()
     executed = course.executed("ontime", ASSIGNMENT) / f"{NOTEBOOK}.ipynb"
     executed.unlink()
@@ -199,3 +200,12 @@ def test_stock_autograde_runs_the_same_pipeline(cycle):
     after = result_of(course, ASSIGNMENT, "ontime")
     assert (after.auto_score, after.auto_max) == (before.auto_score, before.auto_max) == (10, 10)
     assert (course.autograded("ontime", ASSIGNMENT) / f"{NOTEBOOK}.ipynb").exists()
+
+
+def test_stock_generate_feedback_writes_our_pages(cycle):
+    course, env = cycle["course"], cycle["env"]
+    run_autograder("feedback", ASSIGNMENT, "--student", "carol", course=course)
+    ours = (course.feedback("carol", ASSIGNMENT) / f"{NOTEBOOK}.html").read_text()
+    nbgrader("generate_feedback", ASSIGNMENT, "--student=carol", "--force", cwd=course.root, env=env)
+    assert (course.feedback("carol", ASSIGNMENT) / f"{NOTEBOOK}.html").read_text() == ours
+    assert "hidden cases passed" in ours  # our page, not nbgrader's rendering of the notebook

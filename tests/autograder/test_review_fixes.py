@@ -1,0 +1,94 @@
+"""What the red-team review of the restructuring broke, each fixed and held here (one behaviour per test)."""
+import os
+import sys
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from autograder.formats import record as records
+from autograder.formats.record import MAX_REASONS, GradingRecord, Kind, NotebookRecord
+from autograder.grading import grade
+from autograder.grading.stock_autograde import StockAutogradeRefused, preflight
+from autograder.paths import Course
+from autograder.settings import GradingSettings
+
+
+def test_a_long_student_id_still_gets_its_record(tmp_path):
+    course = Course.at(tmp_path)
+    student = "s" + "a" * 250  # a legal folder name; "<id>.json" would not be
+    rec = GradingRecord("a1", student)
+    rec.add("nb", Kind.TIMEOUT, "cell 1 timed out after 1 s")
+    records.write(course, rec)
+    assert records.read(course, "a1", student).reasons()[0].text == "cell 1 timed out after 1 s"
+
+
+def test_reasons_are_capped_and_counted():
+    nb = NotebookRecord()
+    for i in range(MAX_REASONS + 50):
+        nb.add(Kind.ACTIVE_CONTENT, f"attachment {i} was dropped")
+    nb.add(Kind.ACTIVE_CONTENT, "attachment 0 was dropped")  # a repeat is not counted
+    assert (len(nb.reasons), nb.more_reasons) == (MAX_REASONS, 50)
+
+
+def test_the_cap_survives_a_round_trip():
+    rec = GradingRecord("a", "s", {"nb": NotebookRecord(more_reasons=3)})
+    back = GradingRecord.from_json(rec.to_json())
+    assert back.notebooks["nb"].more_reasons == 3
+    back.notebooks["nb"].add(Kind.TIMEOUT, "x")  # the dedupe set is rebuilt on read
+    back.notebooks["nb"].add(Kind.TIMEOUT, "x")
+    assert len(back.notebooks["nb"].reasons) == 1
+
+
+@pytest.fixture
+def fake_batch(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    ran = []
+    monkeypatch.setattr(grade, "WORKER_STAGES", [lambda sub: ran.append(sub.student)])
+    monkeypatch.setattr(grade, "WRITER_STAGES", [lambda sub: None])
+    (tmp_path / "course").mkdir()
+    return Course.at(tmp_path / "course"), ran
+
+
+def test_a_student_id_with_glob_characters_is_refused_not_graded(fake_batch):
+    course, ran = fake_batch
+    failures = grade.grade_all(course, "a1", ["g*", "gabc"], GradingSettings(sandbox=False), progress=False)
+    assert ran == ["gabc"] and failures["gabc"] is None
+    assert "reads as a pattern" in failures["g*"]
+    assert records.read(course, "a1", "g*").has(Kind.GRADER)
+
+
+def submission(tmp_path, notebook_bytes=None):
+    folder = tmp_path / "submitted" / "s" / "a1"
+    folder.mkdir(parents=True)
+    path = folder / "nb.ipynb"
+    if notebook_bytes is None:
+        os.mkfifo(path)
+    else:
+        path.write_bytes(notebook_bytes)
+    return folder, path
+
+
+def test_stock_autograde_refuses_a_fifo_notebook_without_hanging(tmp_path):
+    _, path = submission(tmp_path)
+    with pytest.raises(StockAutogradeRefused, match="autograder grade"):
+        preflight("a1", "s", [str(path)])
+
+
+def test_stock_autograde_refuses_a_notebook_that_is_not_json(tmp_path):
+    _, path = submission(tmp_path, b'{"cells": [')
+    with pytest.raises(StockAutogradeRefused, match="not valid JSON"):
+        preflight("a1", "s", [str(path)])
+
+
+def test_stock_autograde_refuses_a_fifo_timestamp(tmp_path):
+    folder, path = submission(tmp_path, nbformat.writes(nbformat.v4.new_notebook()).encode())
+    os.mkfifo(folder / "timestamp.txt")
+    with pytest.raises(StockAutogradeRefused, match="timestamp.txt"):
+        preflight("a1", "s", [str(path)])
+
+
+def test_stock_autograde_lets_a_readable_submission_through(tmp_path):
+    folder, path = submission(tmp_path, nbformat.writes(nbformat.v4.new_notebook()).encode())
+    (folder / "timestamp.txt").write_text("2026-12-01 12:00:00.000000 UTC")
+    preflight("a1", "s", [str(path)])
