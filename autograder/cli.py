@@ -47,9 +47,11 @@ def main(argv=None) -> int:
     parser.add_argument("--course", help="course directory (default: ./course in the repository)")
     sub = parser.add_subparsers(dest="command", required=True)
     for command in COMMANDS:
+        p = command.add_parser(sub)
         # --course is accepted after the command name too.
-        command.add_parser(sub).add_argument("--course", default=argparse.SUPPRESS,
-                                             help="course directory")
+        p.add_argument("--course", default=argparse.SUPPRESS, help="course directory")
+        if getattr(command, "USES_GRADEBOOK", False):
+            p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     args = parser.parse_args(argv)
     with _quiet_gradebook():
         args.run(args)

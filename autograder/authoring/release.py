@@ -32,10 +32,13 @@ def run(args: argparse.Namespace) -> None:
         print(f"released {assignment} -> {course.release(assignment)}")
 
 
+# The command reads or writes the gradebook: the CLI gives it --db.
+USES_GRADEBOOK = True
+
+
 def add_parser(sub) -> None:
     p = sub.add_parser("release", help="generate the student release (nbgrader generate_assignment)",
                        description=__doc__)
     p.add_argument("assignments", nargs="*", help="assignments to release (default: all)")
-    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p

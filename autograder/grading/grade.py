@@ -594,13 +594,16 @@ def run(args: argparse.Namespace) -> None:
         raise SystemExit(1)
 
 
+# The command reads or writes the gradebook: the CLI gives it --db.
+USES_GRADEBOOK = True
+
+
 def add_parser(sub):
     p = sub.add_parser("grade", help="autograde the submissions of an assignment", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("assignment")
     p.add_argument("--student", action="append", help="grade only this student (repeatable)")
     p.add_argument("--jobs", type=int, default=1, help="kernels run in parallel (default %(default)s)")
-    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.add_argument("--profile", choices=["normal", "fast"], default="normal",
                    help="limits: normal (real classes) or fast (tests; short timeouts)")
     p.add_argument("--timeout", type=int, help="wall-clock seconds per cell (default: the profile's)")

@@ -24,9 +24,12 @@ def run(args: argparse.Namespace) -> None:
     print(f"wrote {path}")
 
 
+# The command reads or writes the gradebook: the CLI gives it --db.
+USES_GRADEBOOK = True
+
+
 def add_parser(sub):
     p = sub.add_parser("export", help="write nbgrader's grade CSV", description=__doc__)
     p.add_argument("--to", help="CSV file to write (default: COURSE/grades.csv)")
-    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p

@@ -183,11 +183,14 @@ def run(args: argparse.Namespace) -> None:
             print(f"feedback: {path}")
 
 
+# The command reads or writes the gradebook: the CLI gives it --db.
+USES_GRADEBOOK = True
+
+
 def add_parser(sub):
     p = sub.add_parser("feedback", help="write per-student HTML feedback", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("assignment")
     p.add_argument("--student", action="append", help="only this student (repeatable)")
-    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p

@@ -208,10 +208,13 @@ def run(args: argparse.Namespace) -> None:
     print(f"report: {write(course, args.assignment, args.db)}")
 
 
+# The command reads or writes the gradebook: the CLI gives it --db.
+USES_GRADEBOOK = True
+
+
 def add_parser(sub):
     p = sub.add_parser("report", help="write an HTML grading report with plots", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("assignment")
-    p.add_argument("--db", help="gradebook URL (default: the course's sqlite gradebook.db)")
     p.set_defaults(run=run)
     return p
