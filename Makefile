@@ -52,3 +52,9 @@ bench: env
 .PHONY: bench-grade
 bench-grade: env
 	$(PY) -m benchmarks.grading
+
+# Both benchmarks in their smoke size (what `make test` runs): rows only, results.md untouched.
+.PHONY: bench-smoke
+bench-smoke: env
+	$(PY) -m benchmarks.harness --smoke
+	$(PY) -m benchmarks.grading --smoke

@@ -6,8 +6,9 @@ mutant, repeated) are graded four ways on copies of one course: stock nbgrader
 unsandboxed, and ours with ``--jobs 2``. Only ratios are reported. Hostile
 submissions are never used here: stock nbgrader would run them unsandboxed.
 
-Run with ``make bench-grade``; ``--smoke`` grades 4 submissions and leaves
-``benchmarks/results.md`` alone.
+Run with ``make bench-grade``; ``--smoke`` grades ``SMOKE_COUNT`` submissions
+(the reference and the stub) and leaves ``benchmarks/results.md`` alone: it
+checks that the table is produced, its numbers mean nothing.
 """
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ from autograder.qa.sample_class import cell_by_id, release_notebook, solved_note
 from .harness import write_results
 
 ASSIGNMENT = "ch3-histeq"
+SMOKE_COUNT = 2  # one per worker of `--jobs 2`
 NOTEBOOK = "histogram_equalisation"
 BIN = Path(sys.executable).parent
 STOCK_CONFIG = f"""\
@@ -99,10 +101,11 @@ def table(times: dict[str, float], count: int) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--smoke", action="store_true", help="4 submissions; results.md untouched")
+    parser.add_argument("--smoke", action="store_true",
+                        help=f"{SMOKE_COUNT} submissions; results.md untouched")
     parser.add_argument("--count", type=int, default=40)
     args = parser.parse_args(argv)
-    count = 4 if args.smoke else args.count
+    count = SMOKE_COUNT if args.smoke else args.count
     times = measure(count)
     text = table(times, count)
     print(text)

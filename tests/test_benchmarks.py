@@ -1,5 +1,8 @@
-"""The benchmarks in their --smoke size: every row is produced (no timing asserted)."""
-from benchmarks.harness import bench_modules, measure, table
+"""The benchmarks in their --smoke size: every row is produced (no timing asserted).
+
+The full runs are ``make bench`` and ``make bench-grade``; they are not part of ``make test``.
+"""
+from benchmarks.harness import RESULTS, bench_modules, measure, table
 
 
 def test_every_benchmark_row_runs_in_smoke_size():
@@ -11,11 +14,16 @@ def test_every_benchmark_row_runs_in_smoke_size():
         assert f"| {m.row.name} |" in text
 
 
-def test_grading_benchmark_runs_in_smoke_size():
-    from benchmarks.grading import measure, table
+def test_grading_benchmark_smoke_prints_every_row_and_records_nothing(capsys):
+    from benchmarks import grading
 
-    times = measure(count=4)
-    assert set(times) == {"stock", "ours-j1", "ours-j1-nosandbox", "ours-j2"}
-    assert all(t > 0 for t in times.values())
-    text = table(times, 4)
-    assert "sandbox overhead" in text and "speed-up" in text
+    before = RESULTS.read_text() if RESULTS.exists() else None
+    assert grading.main(["--smoke"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"{grading.SMOKE_COUNT} harmless submissions")
+    rows = [line for line in out.splitlines() if line.startswith("| ") and not line.startswith("| measure")]
+    assert [r.split(" | ")[0] for r in rows] == [
+        "| sandbox overhead (ours `--jobs 1` sandboxed / unsandboxed − 1)",
+        "| speed-up of ours `--jobs 2` over stock serial nbgrader",
+        "| ours `--jobs 1` / stock"]
+    assert (RESULTS.read_text() if RESULTS.exists() else None) == before

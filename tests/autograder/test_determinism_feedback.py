@@ -1,12 +1,14 @@
 """Serial and parallel grading agree; regrading is identical; feedback and report are safe."""
 import re
 import shutil
+from collections import Counter
 
 import numpy as np
 import pytest
 
-from .records import plain
+from autograder.formats import record as records
 from autograder.grading.grade import result_of
+from autograder.formats.record import Kind
 from autograder.paths import Course
 from autograder.qa.sample_class import make as make_sample_class
 from autograder.qa.scan import hidden_answer_secrets, squash, squash_text
@@ -20,8 +22,9 @@ HANGS = {"infinite-loop"}  # built to hang: graded elsewhere with a short timeou
 
 @pytest.fixture(scope="module")
 def two_courses(released_course, tmp_path_factory):
-    # Only the sample class: other tests may leave their own submissions in this course.
+    # released_course is this module's own: it holds the sample class and nothing else.
     sample = [n for n in make_sample_class(released_course, ASSIGNMENT) if n not in HANGS]
+    assert {p.name for p in released_course.submitted().iterdir()} == set(sample) | HANGS
     serial = Course.at(tmp_path_factory.mktemp("serial") / "course")
     parallel = Course.at(tmp_path_factory.mktemp("parallel") / "course")
     for course in (serial, parallel):
@@ -35,37 +38,52 @@ def two_courses(released_course, tmp_path_factory):
     return serial, parallel, names
 
 
-def feedback_pages(course, names):
+def feedback_pages(course):
+    """Every file under feedback/, by path, time-like text normalised."""
     pages = {}
-    for name in names:
-        for path in sorted(course.feedback(name, ASSIGNMENT).glob("*.html")):
+    for path in sorted(course.feedback().rglob("*")):
+        rel = path.relative_to(course.feedback())
+        if path.is_file():
             # Normalise anything time-like, should a page ever carry one.
-            pages[(name, path.name)] = re.sub(r"\d{4}-\d\d-\d\d[ T]\d\d:\d\d:\d\d(\.\d+)?", "<time>", path.read_text())
+            pages[str(rel)] = re.sub(r"\d{4}-\d\d-\d\d[ T]\d\d:\d\d:\d\d(\.\d+)?", "<time>", path.read_text())
     return pages
 
 
-def test_parallel_scores_and_verdicts_equal_serial(two_courses):
+def whole_records(course):
+    """Every grading record of the course, as typed data (kinds, cases, visible output...)."""
+    folder = course.root / "grading" / "records" / ASSIGNMENT
+    return {p.stem: records.read(course, ASSIGNMENT, p.stem) for p in sorted(folder.glob("*.json"))}
+
+
+def test_every_graded_student_has_a_record_and_nobody_else(two_courses):
     serial, parallel, names = two_courses
-    for name in names:
-        a, b = result_of(serial, ASSIGNMENT, name), result_of(parallel, ASSIGNMENT, name)
-        assert (a.auto_score, a.auto_max, a.reasons) == (b.auto_score, b.auto_max, b.reasons), name
-        assert plain(serial, ASSIGNMENT, name) == plain(parallel, ASSIGNMENT, name), name
+    assert sorted(whole_records(serial)) == sorted(whole_records(parallel)) == names
+
+
+def test_parallel_scores_and_records_equal_serial(two_courses):
+    serial, parallel, names = two_courses
+    assert [result_of(serial, ASSIGNMENT, n) for n in names] == [result_of(parallel, ASSIGNMENT, n) for n in names]
+    assert whole_records(serial) == whole_records(parallel)
 
 
 def test_parallel_feedback_equals_serial(two_courses):
     serial, parallel, names = two_courses
-    assert feedback_pages(serial, names) == feedback_pages(parallel, names)
+    pages = feedback_pages(serial)
+    assert sorted({key.split("/")[0] for key in pages}) == names
+    assert pages == feedback_pages(parallel)
 
 
 def test_regrade_is_identical(two_courses):
     _, parallel, names = two_courses
-    before = {n: plain(parallel, ASSIGNMENT, n) for n in names}
-    pages = feedback_pages(parallel, names)
+    before = whole_records(parallel)
+    results = [result_of(parallel, ASSIGNMENT, n) for n in names]
+    pages = feedback_pages(parallel)
     run_autograder("grade", ASSIGNMENT, "--jobs", "2", "--quiet", *sum([["--student", s] for s in names], []),
                    course=parallel)
     run_autograder("feedback", ASSIGNMENT, course=parallel)
-    assert {n: plain(parallel, ASSIGNMENT, n) for n in names} == before
-    assert feedback_pages(parallel, names) == pages
+    assert whole_records(parallel) == before
+    assert [result_of(parallel, ASSIGNMENT, n) for n in names] == results
+    assert feedback_pages(parallel) == pages
 
 
 def hidden_secrets(course):
@@ -95,8 +113,8 @@ def test_feedback_has_no_hidden_source_traceback_input_or_expected(two_courses):
     serial, _, names = two_courses
     secrets = hidden_secrets(serial)
     assert secrets
-    pages = feedback_pages(serial, names)
-    assert pages
+    pages = feedback_pages(serial)
+    assert len(pages) == len(names)
     for key, page in pages.items():
         assert leaks(page, secrets) == [], key
         assert "Score:" in page
@@ -128,10 +146,10 @@ def test_report_has_plots_and_counts(two_courses):
     for png in ("scores.png", "exercises.png", "messages.png", "incidents.png"):
         assert (folder / png).stat().st_size > 1000
         assert f"src='{png}'" in page
-    submitted = len(list(serial.root.glob(f"submitted/*/{ASSIGNMENT}")))
-    assert f"({submitted} submissions)" in page
-    assert submitted >= len(names)
-    # Other tests may add submissions to this course: at least the sample class's incidents.
-    assert int(re.search(r"<li>tampering: (\d+)</li>", page).group(1)) >= 2
-    assert int(re.search(r"<li>unreadable file: (\d+)</li>", page).group(1)) >= 1
+    # The course holds the sample class alone: the graded students and the one built to hang.
+    assert f"({len(names) + len(HANGS)} submissions)" in page
+    kinds = Counter(r.kind.value for rec in whole_records(serial).values() for r in rec.reasons())
+    assert kinds[Kind.TAMPERED.value] == 2 and kinds[Kind.UNREADABLE.value] == 1
+    for kind in Kind:
+        assert f"<li>{kind.value}: {kinds[kind.value]}</li>" in page, kind
     assert "values differ" in page

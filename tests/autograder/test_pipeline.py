@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from .records import plain
+from autograder.cli import main
 from autograder.grading.grade import result_of
 from autograder.paths import EXERCISES, STUDENT_PYTHON
 from autograder.qa.sample_class import write_submission
@@ -22,6 +23,7 @@ NOTEBOOK = "histogram_equalisation"
 
 @pytest.fixture(scope="module")
 def sample_class(released_course):
+    # released_course is this module's own (tests/conftest.py): only the sample class is graded here.
     course = released_course
     run_autograder("sample-class", ASSIGNMENT, course=course)
     hanging = ["infinite-loop"]
@@ -147,9 +149,22 @@ def test_export_writes_nbgrader_csv(sample_class, tmp_path):
     assert any(",perfect," in row for row in rows)
 
 
-@pytest.mark.parametrize("command", ["build", "release", "grade", "feedback", "export", "sample-class"])
-def test_every_command_has_help(command):
-    assert "usage" in run_autograder(command, "--help").stdout
+@pytest.mark.parametrize("command", ["build", "release", "grade", "feedback", "export", "report", "sample-class"])
+def test_every_command_has_help(command, capsys):
+    # In process: argparse prints the help and exits 0 before any command runs.
+    with pytest.raises(SystemExit) as exit_:
+        main([command, "--help"])
+    assert exit_.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: python -m autograder {command} ")
+    assert "--course" in out
+
+
+def test_an_unknown_command_is_refused(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["no-such-command"])
+    assert exit_.value.code == 2
+    assert "invalid choice: 'no-such-command'" in capsys.readouterr().err
 
 
 def test_sample_class_verdicts_match_the_snapshot(sample_class):
