@@ -22,7 +22,8 @@ Decisions, so that they are written down:
 * A string (or bytes) constant containing an identifier that is a banned
   attribute (``"__code__"``, ``"f_globals"``) counts as using that attribute:
   strings are how ``getattr``/``object.__setattr__``/``attrgetter`` reach them.
-  A docstring mentioning ``__dict__`` is refused too; the message says why.
+  A string on its own (a docstring) is not checked: it reaches nothing, and
+  docstrings cite library functions (See Also).
 * A cell that does not parse, even after IPython's transformation, runs nothing
   (IPython raises ``SyntaxError`` before running it) and is skipped; a magic or
   shell command is refused before its payload's syntax matters.

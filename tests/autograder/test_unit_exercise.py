@@ -63,7 +63,7 @@ WRITTEN = '+++ {"tags": ["written"], "cvc": {"grade_id": "why", "points": 1}}\n\
 
 @pytest.fixture(autouse=True)
 def reference(tmp_path, monkeypatch):
-    monkeypatch.setattr(inline, "_cache", {})
+    inline._load.cache_clear()  # parsed modules are cached per process; this one is the test's own
     path = tmp_path / "cvc_unit_ref.py"
     path.write_text(REFERENCE)
     spec = importlib.util.spec_from_file_location("solutions.cvc_unit_ref", path)

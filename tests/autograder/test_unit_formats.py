@@ -87,9 +87,9 @@ def test_reading_a_record_never_written_is_empty(tmp_path):
 def test_write_then_read(tmp_path, graded):
     course = Course.at(tmp_path)
     record.write(course, graded)
-    assert record.path_of(course, "a1", "alice") == tmp_path / "grading" / "records" / "a1" / "alice.json"
+    assert record.path_of(course, "a1", "alice") == tmp_path / "grading" / "records" / "a1" / "alice" / "record.json"
     assert record.read(course, "a1", "alice") == graded
-    assert [p.name for p in record.path_of(course, "a1", "alice").parent.iterdir()] == ["alice.json"]
+    assert [p.name for p in record.path_of(course, "a1", "alice").parent.iterdir()] == ["record.json"]
 
 
 def test_write_replaces_the_previous_record(tmp_path, graded):

@@ -58,7 +58,8 @@ def main(x):
 @pytest.fixture
 def solutions_module(tmp_path, monkeypatch):
     """``solutions_module(name, source)``: a module ``solutions.<name>`` for this test only."""
-    monkeypatch.setattr(inline, "_cache", {})
+    # Parsed modules are cached per process: these test modules come and go.
+    inline._load.cache_clear()
 
     def make(name: str, source: str):
         path = tmp_path / f"{name}.py"
@@ -69,7 +70,8 @@ def solutions_module(tmp_path, monkeypatch):
         spec.loader.exec_module(module)
         return module
 
-    return make
+    yield make
+    inline._load.cache_clear()
 
 
 def defined(source: str, inside: str | None = None) -> set[str]:
@@ -153,5 +155,5 @@ def test_a_reference_outside_the_solutions_package_is_refused():
 def test_a_real_reference_pulls_its_validator_from_another_module():
     # solutions.filtering.correlate checks its arguments with solutions._validate's helper.
     source = inline.closure("solutions.filtering.correlate")
-    assert "_as_image_and_kernel" in defined(source, inside="correlate")
+    assert "as_matching_arrays" in defined(source, inside="correlate")
     assert "gaussian_kernel" not in source and "from ." not in source

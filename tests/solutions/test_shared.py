@@ -15,7 +15,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import solutions
-from autograder import inline
+from autograder.authoring import inline
 from autograder.paths import EXERCISES
 from solutions import costs, histogram, intensity, point_ops
 from solutions._rounding import round_half_up
