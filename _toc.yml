@@ -18,4 +18,5 @@ parts:
   - caption: Appendices
     chapters:
       - file: book/conventions
+      - file: book/student-guide
       - file: book/instructors

@@ -46,3 +46,24 @@ if [ ! -f .venv-student/.stamp ] || [ exercises/requirements.txt -nt .venv-stude
   fi
   touch .venv-student/.stamp
 fi
+
+# A named kernel for the student venv, so that a notebook opened from the main
+# venv's Jupyter runs exactly as the grader runs it. ipykernel writes the
+# student venv's python by its absolute path into kernel.json (the stock
+# "python3" spec would start whatever `python` is first on PATH).
+KERNEL_NAME=cvc-student
+KERNEL_DISPLAY="Python 3 (CV Companion student)"
+KERNEL_PREFIX=${KERNEL_PREFIX:-$PWD/.venv}
+student_python=$(cd .venv-student/bin && pwd -P)/python
+if ! (cd / && "$student_python" -c "import ipykernel" 2>/dev/null); then
+  echo "env: installing ipykernel in .venv-student"
+  pin=$(grep -E '^ipykernel==' exercises/requirements.txt || echo ipykernel)
+  .venv-student/bin/pip install -q --disable-pip-version-check "$pin"
+fi
+kernel_json=$KERNEL_PREFIX/share/jupyter/kernels/$KERNEL_NAME/kernel.json
+if [ ! -f "$kernel_json" ] || ! grep -qF "\"$student_python\"" "$kernel_json" \
+    || ! grep -qF "\"$KERNEL_DISPLAY\"" "$kernel_json"; then
+  echo "env: registering the kernel $KERNEL_NAME ($student_python)"
+  (cd / && "$student_python" -m ipykernel install --prefix "$KERNEL_PREFIX" --name "$KERNEL_NAME" \
+      --display-name "$KERNEL_DISPLAY" >/dev/null)
+fi

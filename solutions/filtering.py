@@ -77,9 +77,10 @@ def _filter(image, kernel, shape, rotate):
 def correlate(image, kernel, *, mode="constant", shape="same"):
     """Correlate an image with a kernel: the notes' sum of products (3.11)-(3.12).
 
-    ``g(x, y) = sum_s sum_t w(s, t) f(x + s, y + t)``, with zero padding at the
-    borders. Identical to ``scipy.ndimage.correlate(image, kernel,
-    mode='constant', cval=0)`` computed in floating point, for any kernel shape.
+    ``g(r, c) = sum_s sum_t w(s, t) f(r + s, c + t)``, with r the row and c the
+    column (x = c, y = r), and zero padding at the borders. Identical to
+    ``scipy.ndimage.correlate(image, kernel, mode='constant', cval=0)`` computed in
+    floating point, for any kernel shape.
 
     Parameters
     ----------
@@ -126,9 +127,10 @@ def correlate(image, kernel, *, mode="constant", shape="same"):
 def convolve(image, kernel, *, mode="constant", shape="same"):
     """Convolve an image with a kernel (3.13): correlation with the kernel rotated 180 degrees.
 
-    ``g(x, y) = sum_s sum_t w(s, t) f(x - s, y - t)``, with zero padding at the
-    borders. Identical to ``scipy.ndimage.convolve(image, kernel,
-    mode='constant', cval=0)`` computed in floating point, for any kernel shape.
+    ``g(r, c) = sum_s sum_t w(s, t) f(r - s, c - t)``, with r the row and c the
+    column (x = c, y = r), and zero padding at the borders. Identical to
+    ``scipy.ndimage.convolve(image, kernel, mode='constant', cval=0)`` computed in
+    floating point, for any kernel shape.
 
     Parameters
     ----------

@@ -40,7 +40,9 @@ def write_hidden(course: Course, assignment: str, built) -> None:
                                exact_dtype=case.exact_dtype, rtol=case.rtol, atol=case.atol)
             else:
                 case_id, label = case, f"the value of {case}"
-                write_expected(expected_folder(root, spec.test_id, case_id), value, exact_dtype=False)
+                # A numeric answer is a value: 9, 9.0 and [1, 2] are compared by value.
+                write_expected(expected_folder(root, spec.test_id, case_id), value, exact_dtype=False,
+                               by_value=True)
             cases.append(CaseRef(case_id, label))
         tests[spec.test_id] = TestEntry(spec.solution_id, spec.points, spec.kind, spec.function,
                                         list(spec.banned), cases)

@@ -111,6 +111,31 @@ def _insert_rules(nb, name: str, solutions: dict) -> None:
     nb.cells.insert(1 if nb.cells and nb.cells[0].cell_type == "markdown" else 0, cell)
 
 
+def _check_written(md_path: Path, gid: str, source: str) -> None:
+    """A written cell holds only its model answer and rubric: nbgrader replaces it in the release.
+
+    A heading or a question that slipped into it (a missing ``+++`` before the
+    next part) would vanish from the student's notebook, so ``build`` refuses it.
+    """
+    where = f"{md_path.name}: written cell {gid!r}"
+    fenced = False
+    for number, line in enumerate(source.splitlines(), 1):
+        if line.lstrip().startswith(("```", "~~~")):
+            fenced = not fenced
+        elif not fenced and line.startswith("#"):
+            raise ExerciseError(f"{where} holds a heading on its line {number} ({line.strip()[:60]!r}); "
+                                "the release replaces this cell, so the heading would vanish: "
+                                "end the cell with '+++' before it")
+    blocks = [b.strip() for b in source.split("\n\n") if b.strip()]
+    if not blocks or not blocks[0].startswith("**Model answer"):
+        raise ExerciseError(f"{where} must start with its '**Model answer.**' (the question goes above the cell)")
+    for block in blocks:
+        if block.rstrip(" *_)").endswith("?"):
+            raise ExerciseError(f"{where} holds a question ({block.splitlines()[-1].strip()[:60]!r}); "
+                                "the release replaces this cell, so it would vanish: "
+                                "move it above the cell, or end the cell with '+++' before it")
+
+
 def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
     """Parse ``md_path`` and return the nbgrader source notebook and its tests."""
     name = md_path.stem
@@ -147,6 +172,9 @@ def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
                                          "schema_version": 3}
         elif "written" in tags:
             gid = grade_id(cell, None)
+            if not gid:
+                raise ExerciseError(f"{md_path.name}: a written cell needs cvc.grade_id")
+            _check_written(md_path, gid, cell.source)
             cell.metadata["nbgrader"] = {"grade": True, "solution": True, "locked": False,
                                          "points": float(cvc["points"]), "grade_id": gid,
                                          "schema_version": 3, "task": False}

@@ -121,6 +121,9 @@ class Expected:
     exact_dtype: bool
     rtol: float
     atol: float
+    # A numeric-answer cell is a value: compared by value across int, uint and
+    # float kinds, whatever literal the student wrote (a list, a tuple, 9 or 9.0).
+    by_value: bool = False
 
 
 def to_parts(value) -> tuple[str, list[np.ndarray]]:
@@ -130,20 +133,21 @@ def to_parts(value) -> tuple[str, list[np.ndarray]]:
     return "single", [np.asarray(value)]
 
 
-def write_expected(folder: Path, value, *, exact_dtype=False, rtol=1e-7, atol=1e-9) -> None:
+def write_expected(folder: Path, value, *, exact_dtype=False, rtol=1e-7, atol=1e-9, by_value=False) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     structure, parts = to_parts(value)
     for i, part in enumerate(parts):
         np.save(folder / f"{i}.npy", part, allow_pickle=False)
     meta = {"structure": structure, "parts": len(parts), "exact_dtype": exact_dtype,
-            "rtol": rtol, "atol": atol}
+            "rtol": rtol, "atol": atol, "by_value": bool(by_value)}
     (folder / "meta.json").write_text(json.dumps(meta))
 
 
 def read_expected(folder: Path) -> Expected:
     meta = json.loads((folder / "meta.json").read_text())
     parts = [np.load(folder / f"{i}.npy", allow_pickle=False) for i in range(meta["parts"])]
-    return Expected(meta["structure"], parts, meta["exact_dtype"], meta["rtol"], meta["atol"])
+    return Expected(meta["structure"], parts, meta["exact_dtype"], meta["rtol"], meta["atol"],
+                    bool(meta.get("by_value", False)))
 
 
 def expected_folder(root: Path, test_id: str, case_id: str) -> Path:

@@ -78,10 +78,35 @@ def _share(wrong: int, size: int) -> str:
     return "more than 10 % of them"
 
 
-def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol: float) -> str | None:
-    """Return None if ``got`` is an acceptable answer for ``want``, else a short reason."""
+NUMBER_KINDS = "iuf"
+
+
+def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol: float,
+                  by_value: bool = False) -> str | None:
+    """Return None if ``got`` is an acceptable answer for ``want``, else a short reason.
+
+    A function's result must have the expected dtype kind (int and uint count as
+    one kind), or the exact dtype with ``exact_dtype``. A numeric answer
+    (``by_value``) is a value: any int, uint or float kind is compared by value
+    with the tolerances, so ``9``, ``9.0`` and ``np.uint8(9)`` all equal 9.
+    """
     if type(got) is not np.ndarray or got.dtype.names is not None or got.dtype.kind not in "biufcU":
         return UNSUPPORTED
+    if by_value and not exact_dtype and got.dtype.kind in NUMBER_KINDS and want.dtype.kind in NUMBER_KINDS:
+        if got.ndim != want.ndim:
+            return f"has the wrong number of dimensions (expected {want.ndim})"
+        if got.shape != want.shape:
+            return "has the wrong shape"
+        got64, want64 = got.astype(np.float64), want.astype(np.float64)
+        if np.isnan(got64).any():
+            return "contains NaN"
+        if not np.array_equal(np.isinf(got64), np.isinf(want64)) or not np.array_equal(
+            got64[np.isinf(got64)], want64[np.isinf(want64)]
+        ):
+            return "has ±inf where none is expected"
+        finite = np.isfinite(want64)
+        wrong = int(np.count_nonzero(~np.isclose(got64[finite], want64[finite], rtol=rtol, atol=atol)))
+        return f"values differ ({_share(wrong, want.size)})" if wrong else None
     if exact_dtype and got.dtype != want.dtype:
         # A plain numeric dtype's name comes from a small fixed set.
         return f"dtype {got.dtype.name}, expected {want.dtype.name}"
@@ -130,13 +155,21 @@ def judge_answer(answer: Answer, expected_dir: Path) -> str | None:
         return "the function or variable is not defined"
     if status != "ok":
         return UNSUPPORTED
+    parts = answer.parts
+    if (expected.by_value and answer.structure == "tuple" and expected.structure == "single"
+            and parts and all(type(p) is np.ndarray and p.ndim == 0 and p.dtype.kind in NUMBER_KINDS
+                              for p in parts)):
+        # A numeric answer written as a tuple of numbers, (1, 2, 3), is the list [1, 2, 3]
+        # (the visible check calls it a list of numbers too).
+        answer = Answer("ok", structure="single", parts=(np.array([p.item() for p in parts]),))
     if answer.structure != expected.structure:
         return "returned a tuple" if expected.structure == "single" else "should return a tuple"
     count = len(expected.parts)
     if len(answer.parts) != count:
         return f"should return {count} items"
     for i, (g, w) in enumerate(zip(answer.parts, expected.parts)):
-        problem = compare_array(g, w, exact_dtype=expected.exact_dtype, rtol=expected.rtol, atol=expected.atol)
+        problem = compare_array(g, w, exact_dtype=expected.exact_dtype, rtol=expected.rtol, atol=expected.atol,
+                                by_value=expected.by_value)
         if problem:
             return (problem if count == 1 else f"item {i}: {problem}")[:MAX_MESSAGE]
     return None

@@ -14,6 +14,17 @@ def _fail(message):
     raise CheckFailed(message)
 
 
+def _plain(value):
+    """A value as a student writes it: ``3``, ``2.5``, ``[1, 4]``, never ``np.uint8(3)`` or ``array(...)``."""
+    if isinstance(value, (np.ndarray, np.generic)):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_plain(v) for v in value) + "]"
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
+        return repr(value)
+    return str(value) if isinstance(value, str) else repr(value)
+
+
 def check_array_basics(result, *, shape, dtype=None, name="result"):
     """Check type, shape, dtype and NaN, with a message for the first problem."""
     if not isinstance(result, np.ndarray):
@@ -44,7 +55,7 @@ def check_gray_mapping(function, image, *, levels, expected_mapping):
 def check_table_shape(image, levels, counts, running_sum, mapped):
     """Check the form of a hand-made equalisation table, not its numbers."""
     if not isinstance(levels, (int, np.integer)) or levels < 2:
-        _fail(f"levels should be an integer of at least 2, got {levels!r}")
+        _fail(f"levels should be an integer of at least 2, got {_plain(levels)}")
     if levels <= int(np.max(image)):
         _fail(f"levels={levels} cannot hold the image's largest gray level")
     for name, row in [("counts", counts), ("running_sum", running_sum), ("mapped", mapped)]:
@@ -106,11 +117,11 @@ def check_number_lists(answers, *, lengths, bound=None):
                 _fail(f"{name} should have {length} entries, got {len(values)}")
         for v in values:
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-                _fail(f"{name} should hold numbers only, found {v!r}")
+                _fail(f"{name} should hold numbers only, found {_plain(v)}")
             if not np.isfinite(v):
-                _fail(f"{name} holds {v}, which is not a finite number")
+                _fail(f"{name} holds {_plain(v)}, which is not a finite number")
             if bound is not None and abs(v) > bound:
-                _fail(f"{name} holds {v}, outside the plausible range [-{bound}, {bound}]")
+                _fail(f"{name} holds {_plain(v)}, outside the plausible range [-{bound}, {bound}]")
     print("OK: the answers have the right form; their values are graded later.")
 
 
@@ -133,14 +144,14 @@ def check_values(result, expected, *, dtype=None, atol=0.0, name="result"):
         _fail(f"{name} has dtype {result.dtype}; expected a dtype like {expected.dtype}")
     index = _first_difference(result, expected, atol)
     if index is not None:
-        _fail(f"{name}{list(index)} should be {expected[index]!r}, got {result[index]!r}")
+        where = "[" + ", ".join(map(str, index)) + "]"
+        _fail(f"{name}{where} should be {_plain(expected[index])}, got {_plain(result[index])}")
 
 
 def check_example(function, args, kwargs, expected, *, dtype=None, atol=0.0):
     """Call ``function(*args, **kwargs)`` on a worked example and compare with ``expected``."""
     result = function(*args, **kwargs)
-    shown = ", ".join([*(f"array{np.shape(a)}" for a in args), *(f"{k}={v!r}" for k, v in kwargs.items())])
-    check_values(result, expected, dtype=dtype, atol=atol, name=f"{getattr(function, '__name__', 'f')}({shown})")
+    check_values(result, expected, dtype=dtype, atol=atol, name=f"{getattr(function, '__name__', 'f')}(...)")
     print(f"OK: {getattr(function, '__name__', 'the function')} gives the expected result on the example.")
 
 
@@ -148,9 +159,9 @@ def check_label(function, image, kwargs, expected, *, choices):
     """Call a classifier on an example; its answer must be one of ``choices`` and equal ``expected``."""
     got = function(image, **kwargs)
     if not isinstance(got, str) or got not in choices:
-        _fail(f"the answer should be one of {list(choices)}, got {got!r}")
+        _fail(f"the answer should be one of {list(choices)}, got {_plain(got) if not isinstance(got, str) else repr(got)}")
     if got != expected:
-        _fail(f"this example should be classified {expected!r}, got {got!r}")
+        _fail(f"this example should be classified {expected!r}, got {str(got)!r}")
     print(f"OK: the example is classified {expected!r}.")
 
 
@@ -159,11 +170,11 @@ def check_number(value, *, name, low, high, integer=False):
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         _fail(f"{name} should be a number, got {type(value).__name__}")
     if integer and not isinstance(value, (int, np.integer)):
-        _fail(f"{name} should be an integer (a count), got {value!r}")
+        _fail(f"{name} should be an integer (a count), got {_plain(value)}")
     if not np.isfinite(value):
-        _fail(f"{name} should be finite, got {value!r}")
+        _fail(f"{name} should be finite, got {_plain(value)}")
     if not low <= value <= high:
-        _fail(f"{name} = {value!r} is not plausible: expected something between {low:g} and {high:g}")
+        _fail(f"{name} = {_plain(value)} is not plausible: expected something between {low:g} and {high:g}")
     print(f"OK: {name} has the right form; its value is graded later.")
 
 

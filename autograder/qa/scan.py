@@ -14,8 +14,9 @@ import io
 import json
 import re
 import tokenize
+import zipfile
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 from autograder.formats.hidden import MANIFEST, expected_folder, read_expected, read_manifest
 from autograder.paths import REPO
@@ -76,22 +77,36 @@ class Finding:
     where: str
 
 
+TEXT_SUFFIXES = {".ipynb", ".html", ".py", ".txt", ".md", ".js", ".json", ".inv"}
+
+
 def student_facing_files(roots) -> list[Path]:
     files = []
     for root in roots:
         root = Path(root)
-        files += [p for p in sorted(root.rglob("*")) if p.is_file() and p.suffix in
-                  {".ipynb", ".html", ".py", ".txt", ".md", ".js", ".json", ".inv"}]
+        files += [p for p in sorted(root.rglob("*")) if p.is_file() and p.suffix in TEXT_SUFFIXES | {".zip"}]
     return files
 
 
+def _texts(path: Path):
+    """``(name, text)`` of a student-facing file, or of every text member of a zip (the book's downloads)."""
+    if path.suffix != ".zip":
+        yield str(path), path.suffix, path.read_text(errors="replace")
+        return
+    with zipfile.ZipFile(path) as zf:
+        for member in zf.namelist():
+            suffix = PurePosixPath(member).suffix
+            if suffix in TEXT_SUFFIXES:
+                yield f"{path}!{member}", suffix, zf.read(member).decode(errors="replace")
+
+
 def scan(roots, windows: dict[str, str] | None = None, secrets=()) -> list[Finding]:
-    """Return a finding for every reference window or secret found under ``roots``."""
+    """Return a finding for every reference window or secret found under ``roots`` (zips included)."""
     windows = reference_windows() if windows is None else windows
     findings = []
-    for path in student_facing_files(roots):
-        raw = path.read_text(errors="replace")
-        if path.suffix == ".ipynb":
+    for name, suffix, raw in (t for f in student_facing_files(roots) for t in _texts(f)):
+        path = name
+        if suffix == ".ipynb":
             nb = json.loads(raw)
             raw = "\n".join("".join(c.get("source", "")) + json.dumps(c.get("outputs", [])) for c in nb["cells"])
         text = squash_text(raw)

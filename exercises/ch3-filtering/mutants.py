@@ -15,8 +15,13 @@ MUTANTS = [
     # correlate
     Mutant("corr-even-origin", "correlate", "_pad_widths",
            "widths.append((k // 2, k - 1 - k // 2))", "widths.append(((k - 1) // 2, k // 2))",
-           passes_visible=True,
-           note="origin at (k - 1) // 2: the same for odd kernels, one tap off for even ones"),
+           passes_visible=False,
+           note="origin at (k - 1) // 2: the same for odd kernels, one tap off for even ones (the visible "
+                "4-tap example shows it)"),
+    Mutant("corr-float32-to-float64", "correlate", "_filter",
+           'return result.astype(image.dtype if image.dtype.kind == "f" else np.float64, copy=False)',
+           "return result.astype(np.float64, copy=False)", passes_visible=True,
+           note="a float32 image comes back as float64; the visible examples are float64 and integer"),
     Mutant("corr-flipped-kernel", "correlate", "correlate",
            "return _filter(image, kernel, shape, rotate=False)",
            "return _filter(image, kernel, shape, rotate=True)", passes_visible=False,
@@ -30,8 +35,13 @@ MUTANTS = [
     # convolve
     Mutant("conv-even-origin", "convolve", "_pad_widths",
            "widths.append((k - 1 - k // 2, k // 2))", "widths.append((k // 2, k - 1 - k // 2))",
-           passes_visible=True,
-           note="pads as for correlation: right for odd kernels, one tap off for even ones"),
+           passes_visible=False,
+           note="pads as for correlation: right for odd kernels, one tap off for even ones (the visible "
+                "4-tap example shows it)"),
+    Mutant("conv-float32-to-float64", "convolve", "_filter",
+           'return result.astype(image.dtype if image.dtype.kind == "f" else np.float64, copy=False)',
+           "return result.astype(np.float64, copy=False)", passes_visible=True,
+           note="a float32 image comes back as float64; the visible examples are float64 and integer"),
     Mutant("conv-missing-rotation", "convolve", "_filter",
            "weights = np.flip(weights)", "weights = weights", passes_visible=False,
            note="forgets the 180 degree rotation"),
@@ -52,8 +62,12 @@ MUTANTS = [
            note="truncates the composed kernel to the first one's size"),
     # gaussian_blur
     Mutant("blur-radius-truncated", "gaussian-blur", "gaussian_kernel",
-           "radius = int(round_half_up(truncate * sigma))", "radius = int(truncate * sigma)", passes_visible=True,
-           note="drops the half-up rounding of the radius: same when truncate * sigma is whole"),
+           "radius = int(round_half_up(truncate * sigma))", "radius = int(truncate * sigma)", passes_visible=False,
+           note="drops the half-up rounding of the radius: the visible 3 x 0.5 = 1.5 shows it"),
+    Mutant("blur-edge-padding", "gaussian-blur", "_filter",
+           'mode="constant", constant_values=0', 'mode="edge"', passes_visible=True,
+           note="repeats the border pixels instead of zero padding: the visible impulses are far from the "
+                "border; the constant image's darkened borders show it"),
     Mutant("blur-same-axis-twice", "gaussian-blur", "gaussian_blur",
            "profile[np.newaxis, :]", "profile[:, np.newaxis]", passes_visible=False,
            note="both passes down the columns"),

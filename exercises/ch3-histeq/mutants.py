@@ -9,8 +9,11 @@ from autograder.qa.mutants import Mutant
 
 MUTANTS = [
     Mutant("round-half-even", "equalize-histogram", "_equalization_columns",
-           "round_half_up(scaled)", "np.round(scaled)", passes_visible=True,
-           note="np.round rounds half to even: identical on the notes' image, wrong on a tie"),
+           "round_half_up(scaled)", "np.round(scaled)", passes_visible=False,
+           note="np.round rounds half to even: the visible 2x2 tie shows it"),
+    Mutant("total-of-a-square", "equalize-histogram", "_equalization_columns",
+           "total = image.size", "total = image.shape[0] ** 2", passes_visible=True,
+           note="counts M * M pixels: right for the square visible images, wrong for M x N ones"),
     Mutant("levels-not-minus-one", "equalize-histogram", "_equalization_columns",
            "(levels - 1) / total", "levels / total", passes_visible=False,
            note="scales by L instead of L - 1"),

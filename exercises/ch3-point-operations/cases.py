@@ -23,8 +23,10 @@ def quantize_cases(rng):
     cases = [
         Call("random floats in [0, 1], L=256", (rng.random((17, 23)),), {"levels": 256}, exact_dtype=True),
         Call("random floats, L=5", (rng.random((9, 11)),), {"levels": 5}, exact_dtype=True),
-        # 0.5 * 5 = 2.5 and 0.1 * 5 = 0.5: half up gives 3 and 1.
-        Call("rounding ties", (np.array([[0.5, 0.1, 0.3, 0.7, 0.9]]),), {"levels": 6}, exact_dtype=True),
+        # Ties exact in binary: 0.5 * 5 = 2.5 (L = 6), and with L = 7 0.25 * 6 = 1.5, 0.75 * 6 = 4.5;
+        # half up gives 3, 2 and 5 where half to even gives 2, 2 and 4.
+        Call("rounding ties, L=6", (np.array([[0.5, 0.0, 1.0]]),), {"levels": 6}, exact_dtype=True),
+        Call("rounding ties, L=7", (np.array([[0.25, 0.75, 0.5, 0.125]]),), {"levels": 7}, exact_dtype=True),
         Call("values outside the range saturate", (rng.uniform(-0.5, 1.5, (8, 8)),), {"levels": 8},
              exact_dtype=True),
         Call("value_range (-1, 1), 3-D colour", (rng.uniform(-1, 1, (6, 5, 3)),),

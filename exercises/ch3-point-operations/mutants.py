@@ -15,7 +15,7 @@ from autograder.qa.mutants import Mutant
 MUTANTS = [
     # quantize
     Mutant("quantize-round-half-even", "quantize", "_nearest_levels", "round_half_up(scaled)", "np.round(scaled)",
-           passes_visible=True, note="no tie in the visible example; the hidden ties catch it"),
+           passes_visible=False, note="the visible L = 3 ties 0.5 and 1.5 show it"),
     Mutant("quantize-no-clip", "quantize", "_nearest_levels", "np.clip(values.astype(np.float64), low, high)",
            "values.astype(np.float64)", passes_visible=True,
            note="values outside the range wrap around instead of saturating"),
@@ -23,7 +23,7 @@ MUTANTS = [
            passes_visible=False, note="L instead of L - 1"),
     # adjust_gain_bias
     Mutant("gain-bias-round-half-even", "gain-bias", "_gain_bias_kernel", "round_half_up(result)",
-           "np.round(result)", passes_visible=True, note="0.5 * 5 = 2.5 goes to 2"),
+           "np.round(result)", passes_visible=False, note="the visible 2.5 goes to 2"),
     Mutant("gain-bias-clip-fixed-255", "gain-bias", "_gain_bias_kernel", "np.clip(result, low, high)",
            "np.clip(result, low, 255)", passes_visible=True, note="ignores out_range's upper end"),
     Mutant("gain-bias-bias-times-gain", "gain-bias", "_gain_bias_kernel", "gain * image + bias",
@@ -37,11 +37,14 @@ MUTANTS = [
     Mutant("log-c-from-L-minus-1", "log-transform", "_full_range_log_constant", "(levels - 1) / np.log(levels)",
            "(levels - 1) / np.log(levels - 1)", passes_visible=False, note="log(L - 1) instead of log(1 + r_max)"),
     Mutant("log-float-dtype-lost", "log-transform", "_on_levels",
-           "return curve(image).astype(image.dtype, copy=False)", "return curve(image)", passes_visible=True,
-           note="float32 images come back as float64"),
+           "return curve(image).astype(image.dtype, copy=False)", "return curve(image)", passes_visible=False,
+           note="float32 images come back as float64 (the visible float32 example shows it)"),
     # stretch_contrast
     Mutant("stretch-round-half-even", "stretch", "_nearest_levels", "round_half_up(scaled)", "np.round(scaled)",
-           passes_visible=True, note="the tie 2.5 goes to 2"),
+           passes_visible=False, note="the visible tie 2.5 goes to 2"),
+    Mutant("stretch-constant-forgotten", "stretch", "stretch_contrast", "if low == high:", "if low > high:",
+           passes_visible=True,
+           note="no case for a constant image: quantize gets an empty range and raises ValueError"),
     Mutant("stretch-zero-based", "stretch", "stretch_contrast", "low, high = float(image.min()), float(image.max())",
            "low, high = 0.0, float(image.max())", passes_visible=False, note="stretches from 0, not r_min"),
     # blend
@@ -51,7 +54,7 @@ MUTANTS = [
     Mutant("gamma-round-half-even", "gamma", "gamma_correct",
            "round_half_up(top * (np.arange(levels) / top) ** (1 / gamma))",
            "np.round(top * (np.arange(levels) / top) ** (1 / gamma))",
-           passes_visible=True, note="only the hidden tie 2 * (1/2)**2 = 0.5 shows it"),
+           passes_visible=False, note="the visible ties 0.5 and 4.5 show it"),
     Mutant("gamma-float-exponent-gamma", "gamma", "gamma_correct", "image.dtype.type(1 / gamma)",
            "image.dtype.type(gamma)", passes_visible=True, note="float images raised to gamma, not 1 / gamma"),
     Mutant("gamma-int-exponent-gamma", "gamma", "gamma_correct", "(np.arange(levels) / top) ** (1 / gamma)",
@@ -65,8 +68,10 @@ MUTANTS = [
     Mutant("classify-variance-not-spread", "classify", "classify_histogram", "np.sqrt(np.sum((r - mean) ** 2 * p))",
            "np.sum((r - mean) ** 2 * p)", passes_visible=True, note="variance in level^2 is never 'narrow'"),
     Mutant("classify-threshold-flat-histogram", "classify", "classify_histogram", "1 / (4 * np.sqrt(3))",
-           "1 / (2 * np.sqrt(3))", passes_visible=True,
-           note="the spread of a flat full-range histogram as the low-contrast threshold"),
+           "1 / (2 * np.sqrt(3))", passes_visible=False,
+           note="the spread of a flat full-range histogram as the low-contrast threshold (the visible "
+                "L = 4 example, spread 0.24, shows it)"),
     Mutant("classify-dark-inclusive", "classify", "classify_histogram", "if mean < _DARK_BELOW * top:",
-           "if mean <= _DARK_BELOW * top:", passes_visible=True, note="only a mean exactly at (L-1)/3 shows it"),
+           "if mean <= _DARK_BELOW * top:", passes_visible=False,
+           note="the visible mean exactly at (L-1)/3 shows it"),
 ]

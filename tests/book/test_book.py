@@ -97,14 +97,17 @@ def test_no_page_sources_and_no_download_button(built_book, course_of_book):
     raw = page(built_book, "histogram-equalisation")
     assert "btn-download-source-button" not in raw and "btn-download-pdf-button" not in raw
     downloads = sorted(p.name for p in (built_book / "_downloads").rglob("*") if p.is_file())
-    released = sorted(p.name for p in course_of_book.release().glob("*/*.ipynb"))
+    # One zip per assignment (notebooks, cvc_checks.py, requirements.txt, README), never a lone notebook.
+    released = sorted(p.name for p in course_of_book.release().glob("*.zip"))
     assert downloads and set(downloads) <= set(released)
 
 
 def test_downloads_are_the_student_release(built_book, course_of_book):
-    released = {p.name: p for p in course_of_book.release().glob("*/*.ipynb")}
-    for nb in (built_book / "_downloads").rglob("*.ipynb"):
-        assert nb.read_bytes() == released[nb.name].read_bytes(), nb.name
+    released = {p.name: p for p in course_of_book.release().glob("*.zip")}
+    zips = list((built_book / "_downloads").rglob("*.zip"))
+    assert {z.name for z in zips} == set(released)
+    for archive in zips:
+        assert archive.read_bytes() == released[archive.name].read_bytes(), archive.name
 
 
 def test_scan_finds_no_reference_code_in_the_html(built_book, course_of_book):
