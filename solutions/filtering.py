@@ -290,3 +290,75 @@ def gaussian_blur(image, sigma, *, truncate=4.0):
     profile = gaussian_kernel(sigma, truncate=truncate, ndim=1)
     down_columns = _filter(image, profile[:, np.newaxis], "same", rotate=False)
     return _filter(down_columns, profile[np.newaxis, :], "same", rotate=False)
+
+
+PROPERTIES = ("commutative", "associative", "distributive", "linear", "shift-invariant", "identity")
+
+
+def property_gaps(f, g, h):
+    """How far convolution and correlation are from each property of section 3.3.4.
+
+    Every operation is *full* (shape ``M + m - 1`` along each axis, as
+    ``shape='full'``), so no border truncates a result, and the arithmetic is
+    float64. Writing ``⊗`` for the operation, the gaps are the largest
+    absolute differences
+
+    * commutative: ``f ⊗ g`` against ``g ⊗ f``;
+    * associative: ``(f ⊗ g) ⊗ h`` against ``f ⊗ (g ⊗ h)``;
+    * distributive: ``f ⊗ (g + h)`` against ``f ⊗ g + f ⊗ h``;
+    * linear: ``(2 f - 3 h) ⊗ g`` against ``2 (f ⊗ g) - 3 (h ⊗ g)``;
+    * shift-invariant: ``S(f) ⊗ g`` against ``S(f ⊗ g)``, where ``S`` moves an
+      array one sample on along every axis (one zero before it on each axis);
+    * identity: ``f ⊗ δ`` against ``f``, with δ a single 1 (shape (1,) or (1, 1)).
+
+    Parameters
+    ----------
+    f, g, h : (M,) or (M, N) array_like of real numbers
+        Three arrays of the same shape (1-D or 2-D).
+
+    Returns
+    -------
+    gaps : (2, 6) ndarray of float64
+        Row 0 for convolution, row 1 for correlation; the columns in the order
+        of ``PROPERTIES``. Up to rounding, row 0 is all zeros and row 1 is
+        zero except (in general) for the first two columns.
+
+    See Also
+    --------
+    convolve, correlate : The two operations, ``shape='full'``.
+
+    References
+    ----------
+    .. [1] Lecture notes, section 3.3.4, "Key Properties" and its table.
+
+    Examples
+    --------
+    >>> property_gaps([1, 2, 0], [0, 1, 3], [2, 0, 1]).tolist()
+    [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [7.0, 7.0, 0.0, 0.0, 0.0, 0.0]]
+    """
+    f = as_real_array(f, "f")
+    g = as_real_array(g, "g")
+    h = as_real_array(h, "h")
+    for name, other in (("g", g), ("h", h)):
+        if other.shape != f.shape:
+            raise ValueError(f"{name} must have the shape of f {f.shape}, got {other.shape}")
+    f, g, h = (a.astype(np.float64) for a in (f, g, h))
+    delta = np.ones((1,) * f.ndim)
+
+    def later(a):
+        return np.pad(a, [(1, 0)] * a.ndim)
+
+    gaps = np.zeros((2, len(PROPERTIES)))
+    for row, rotate in enumerate((True, False)):
+        def op(a, b):
+            return _filter(a, b, "full", rotate)
+        pairs = [
+            (op(f, g), op(g, f)),
+            (op(op(f, g), h), op(f, op(g, h))),
+            (op(f, g + h), op(f, g) + op(f, h)),
+            (op(2 * f - 3 * h, g), 2 * op(f, g) - 3 * op(h, g)),
+            (op(later(f), g), later(op(f, g))),
+            (op(f, delta), f),
+        ]
+        gaps[row] = [np.abs(a - b).max() for a, b in pairs]
+    return gaps

@@ -108,3 +108,98 @@ def gaussian_blur_cases(rng):
              exact_dtype=True, rtol=1e-5, atol=1e-6),
         Call("tiny sigma: a 1-tap kernel", (rng.normal(size=(5, 5)), 0.1)),
     ]
+
+
+# --- convolution_properties.ipynb, template_matching.ipynb, correlation_by_hand.ipynb ---------
+# (issue 8) The literals of the numeric parts; the notebooks show the same values.
+
+from solutions.filtering import property_gaps  # noqa: E402
+from solutions.matching import best_match, match_template  # noqa: E402
+
+PROPS_F, PROPS_G, PROPS_H = [[2, -1], [0, 3]], [[1, 4], [-2, 0]], [[0, 1], [3, -1]]
+HAND_IMAGE = [[3, 0, 2, 5, 1], [1, 4, 1, 0, 2], [2, 2, 6, 1, 3], [0, 5, 1, 2, 4]]
+HAND_KERNEL = [[1, -1, 0], [2, 0, 1], [0, 3, -2]]
+HAND_EVEN_KERNEL = [[2, -1], [1, 3]]
+
+
+def _whole(values):
+    """Integral gaps and sums as Python ints, as a student writes them by hand."""
+    return [int(v) for v in np.asarray(values).ravel()]
+
+
+def property_gap_answers():
+    gaps = property_gaps(PROPS_F, PROPS_G, PROPS_H)
+    kept_shape = lambda a: np.pad(a, [(1, 0), (1, 0)])[:-1, :-1]  # S0: the shift of a same-size result
+    same = convolve(kept_shape(np.array(PROPS_F)), PROPS_G) - kept_shape(convolve(PROPS_F, PROPS_G))
+    return {"gaps_given": [_whole(gaps[0]), _whole(gaps[1])], "same_shift_gap": int(np.abs(same).max())}
+
+
+def property_gaps_cases(rng):
+    ints = lambda shape, lo=-6, hi=7: rng.integers(lo, hi, size=shape)
+    return [
+        Call("1-D, 3 samples", (rng.normal(size=3), rng.normal(size=3), rng.normal(size=3))),
+        Call("1-D, even length 4, integers", (ints(4), ints(4), ints(4))),
+        Call("1-D, a single sample each", (ints(1), ints(1), ints(1))),
+        Call("1-D, symmetric arrays (correlation keeps all six)",
+             (np.array([1.0, 3.0, 1.0]), np.array([2.0, -1.0, 2.0]), np.array([0.5, 4.0, 0.5]))),
+        Call("2-D 3x3, floats", (rng.normal(size=(3, 3)), rng.normal(size=(3, 3)), rng.normal(size=(3, 3)))),
+        Call("2-D even 2x2, integers", (ints((2, 2)), ints((2, 2)), ints((2, 2)))),
+        Call("2-D non-square 2x4", (rng.normal(size=(2, 4)), rng.normal(size=(2, 4)), rng.normal(size=(2, 4)))),
+        Call("2-D single row 1x5", (ints((1, 5)), ints((1, 5)), ints((1, 5)))),
+        Call("2-D single column 4x1", (ints((4, 1)), ints((4, 1)), ints((4, 1)))),
+        Call("uint8 arrays: compute in float64", tuple(rng.integers(0, 256, size=(3, 2)).astype(np.uint8)
+                                                       for _ in range(3)), exact_dtype=True),
+        Call("float32 arrays give float64", tuple(rng.normal(size=(2, 3)).astype(np.float32) for _ in range(3)),
+             exact_dtype=True, rtol=1e-6, atol=1e-6),
+    ]
+
+
+def _scene(rng, shape, template_shape, at, gain=1.0, bias=0.0):
+    """A random image with ``gain * template + bias`` pasted at ``at``; returns (image, template)."""
+    image = rng.integers(0, 256, size=shape).astype(np.float64)
+    template = rng.integers(0, 256, size=template_shape).astype(np.float64)
+    r, c = at
+    image[r:r + template_shape[0], c:c + template_shape[1]] = gain * template + bias
+    return image, template
+
+
+def match_template_cases(rng):
+    flat = rng.integers(0, 10, size=(12, 14))
+    flat[2:8, 3:10] = 7  # a constant region: windows inside it score 0
+    low_contrast = rng.random((9, 10)) * 1e-3
+    return [
+        Call("random image, 3x3 template", (rng.normal(size=(10, 11)), rng.normal(size=(3, 3)))),
+        Call("non-square 2x5 template", (rng.normal(size=(9, 12)), rng.normal(size=(2, 5)))),
+        Call("non-square 4x2 template", (rng.normal(size=(8, 7)), rng.normal(size=(4, 2)))),
+        Call("a brighter, stronger copy pasted", _scene(rng, (16, 16), (4, 5), (9, 2), gain=1.5, bias=30)),
+        Call("a negative copy scores -1", _scene(rng, (12, 13), (3, 4), (2, 6), gain=-1.0, bias=255)),
+        Call("constant region (integer image)", (flat, rng.integers(0, 10, size=(3, 4)))),
+        Call("constant template scores 0 everywhere", (rng.normal(size=(7, 8)), np.full((3, 2), 4.0))),
+        Call("low-contrast image (values below 0.001)", (low_contrast, low_contrast[3:6, 4:8].copy())),
+        Call("template as large as the image", (rng.normal(size=(5, 6)), rng.normal(size=(5, 6)))),
+        Call("1x1 template: every window is constant", (rng.normal(size=(4, 5)), np.array([[2.0]]))),
+        Call("uint8 photo crop gives float64", (rng.integers(0, 256, size=(20, 18)).astype(np.uint8),
+                                                rng.integers(0, 256, size=(5, 5)).astype(np.uint8)),
+             exact_dtype=True),
+        Call("float32 image gives float64", (rng.random((11, 9)).astype(np.float32),
+                                             rng.random((3, 3)).astype(np.float32)),
+             exact_dtype=True, rtol=1e-5, atol=1e-5),
+    ]
+
+
+def best_match_cases(rng):
+    return [
+        Call("a copy pasted near the bottom right", _scene(rng, (18, 20), (4, 4), (12, 15))),
+        Call("non-square template, brighter copy", _scene(rng, (15, 17), (3, 6), (1, 9), gain=0.5, bias=100)),
+        Call("tall template, row != col", _scene(rng, (14, 12), (5, 2), (8, 1), gain=2.0, bias=-40)),
+        Call("constant image: a tie, the first position wins", (np.full((6, 7), 9), rng.integers(0, 9, (2, 3)))),
+        Call("template as large as the image", (rng.normal(size=(4, 3)), rng.normal(size=(4, 3)))),
+        Call("uint8 image", tuple(a.astype(np.uint8) for a in _scene(rng, (16, 13), (3, 3), (10, 4)))),
+    ]
+
+
+def by_hand_answers():
+    same = correlate(HAND_IMAGE, HAND_KERNEL)
+    even = correlate(HAND_IMAGE, HAND_EVEN_KERNEL)
+    return {"g_corner": int(same[0, 0]), "g_border": int(same[2, 4]), "g_interior": int(same[1, 2]),
+            "g_even": int(even[2, 1])}

@@ -61,3 +61,40 @@ MUTANTS = [
            "profile /= profile.sum()", "profile /= profile.max()", passes_visible=False,
            note="peak 1 instead of sum 1: brightens the image"),
 ]
+
+# --- issue 8: property_gaps, match_template, best_match ------------------------
+MUTANTS += [
+    # property_gaps
+    Mutant("gaps-flip-rows-only", "property-gaps", "_filter",
+           "np.flip(weights)", "np.flip(weights, 0)", passes_visible=True,
+           note="right for 1-D arrays; in 2-D a mirror, not a 180 degree rotation, so convolution loses its properties"),
+    Mutant("gaps-linear-sign", "property-gaps", "property_gaps",
+           "2 * op(f, g) - 3 * op(h, g)", "2 * op(f, g) + 3 * op(h, g)", passes_visible=False,
+           note="the right side of linearity with the wrong sign"),
+    Mutant("gaps-integer-arithmetic", "property-gaps", "property_gaps",
+           "f, g, h = (a.astype(np.float64) for a in (f, g, h))", "f, g, h = (a for a in (f, g, h))",
+           passes_visible=False, note="2 f - 3 h and g + h wrap around in uint8"),
+    Mutant("gaps-rows-swapped", "property-gaps", "property_gaps",
+           "enumerate((True, False))", "enumerate((False, True))", passes_visible=False,
+           note="correlation in row 0, convolution in row 1"),
+    # match_template
+    Mutant("ncc-window-transposed", "match-template", "_zero_mean_ncc",
+           "sliding_window_view(image, template.shape)", "sliding_window_view(image, template.shape[::-1])",
+           passes_visible=True, note="windows w x h instead of h x w: only non-square templates show it"),
+    Mutant("ncc-threshold-too-large", "match-template", "_zero_mean_ncc",
+           "denominator <= np.finfo(np.float64).eps", "denominator <= 1e-3", passes_visible=True,
+           note="treats low-contrast windows as constant: they score 0"),
+    Mutant("ncc-window-mean-kept", "match-template", "_zero_mean_ncc",
+           "patches = windows - windows.mean(axis=(-2, -1), keepdims=True)", "patches = windows",
+           passes_visible=False, note="the window keeps its mean: not blind to brightness"),
+    Mutant("ncc-nan-on-flat", "match-template", "_zero_mean_ncc",
+           "np.divide(numerator, denominator, out=score, where=~flat)", "score = numerator / denominator",
+           passes_visible=False, note="constant windows give NaN instead of 0"),
+    # best_match
+    Mutant("best-match-last-tie", "best-match", "best_match",
+           "np.argmax(score)", "score.size - 1 - np.argmax(score.ravel()[::-1])", passes_visible=True,
+           note="the last of equal scores instead of the first: only a tie shows it"),
+    Mutant("best-match-col-row", "best-match", "best_match",
+           "return int(row), int(col)", "return int(col), int(row)", passes_visible=False,
+           note="(x, y) instead of (row, col)"),
+]

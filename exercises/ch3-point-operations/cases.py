@@ -180,3 +180,24 @@ def global_answers():
         "global_multiply_adds": global_cost((128, 96)),
         "global_vs_7x7": global_cost((128, 96)) / neighbourhood_cost((128, 96), size=7),
     }
+
+
+# --- inverse_log.ipynb (issue 8) ---------------------------------------------
+
+def inverse_log_cases(rng):
+    logged = log_transform(_photo())  # float64 levels in [0, 255]
+    return [
+        Call("all 256 levels, default c", (np.arange(256).reshape(16, 16),), {}, exact_dtype=True, rtol=1e-9),
+        Call("undoes the log transform of a photo", (logged,), {}, exact_dtype=True, rtol=1e-9),
+        Call("explicit c = 30", (rng.integers(0, 256, (8, 8)),), {"c": 30.0}, exact_dtype=True, rtol=1e-9),
+        Call("explicit c with L = 64", (rng.integers(0, 64, (5, 7)),), {"c": 9.5, "levels": 64},
+             exact_dtype=True, rtol=1e-9),
+        Call("L = 1024, default c (uint16)", (rng.integers(0, 1024, (9, 7)).astype(np.uint16),), {"levels": 1024},
+             exact_dtype=True, rtol=1e-9),
+        Call("float32 image keeps float32", (rng.uniform(0, 255, (6, 6)).astype(np.float32),), {},
+             exact_dtype=True, rtol=1e-5),
+        Call("colour uint8 image", (rng.integers(0, 256, (4, 5, 3)).astype(np.uint8),), {}, exact_dtype=True,
+             rtol=1e-9),
+        Call("L = 2", (np.array([[0, 1], [1, 0]]),), {"levels": 2}, exact_dtype=True, rtol=1e-9),
+        Call("constant black image", (np.zeros((3, 4), np.uint8),), {}, exact_dtype=True),
+    ]

@@ -70,3 +70,13 @@ MUTANTS = [
     Mutant("classify-dark-inclusive", "classify", "classify_histogram", "if mean < _DARK_BELOW * top:",
            "if mean <= _DARK_BELOW * top:", passes_visible=True, note="only a mean exactly at (L-1)/3 shows it"),
 ]
+
+# --- issue 8: inverse_log_transform -----------------------------------------------
+MUTANTS += [
+    Mutant("inv-log-ignores-c", "inverse-log", "inverse_log_transform", 'if c is None else check_positive(c, "c")',
+           'if True else check_positive(c, "c")', passes_visible=True, note="always the default c"),
+    Mutant("inv-log-no-minus-one", "inverse-log", "inverse_log_transform", "np.expm1(s / c)", "np.exp(s / c)",
+           passes_visible=False, note="exp(s / c) without the - 1: 0 maps to 1"),
+    Mutant("inv-log-c-from-L-minus-1", "inverse-log", "_full_range_log_constant", "(levels - 1) / np.log(levels)",
+           "(levels - 1) / np.log(levels - 1)", passes_visible=False, note="log(L - 1) instead of log(1 + r_max)"),
+]
