@@ -32,6 +32,9 @@ from autograder.authoring.cases import Call, rng_for
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 
 
+KNOWN_TAGS = {"solution", "tests", "written"}
+
+
 class ExerciseError(ValueError):
     """An exercise source is malformed or its reference breaks its own rules."""
 
@@ -160,6 +163,11 @@ def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
     for index, cell in enumerate(nb.cells):
         tags = cell.metadata.get("tags", [])
         cvc = cell.metadata.get("cvc", {})
+        unknown = sorted(set(tags) - KNOWN_TAGS)
+        if unknown or len(set(tags) & KNOWN_TAGS) > 1:
+            # A mistyped tag would quietly turn an answer cell into a locked one.
+            raise ExerciseError(f"{md_path.name}: cell {index + 1} has tags {tags}; an exercise cell has "
+                                f"at most one of {sorted(KNOWN_TAGS)}")
         if "solution" in tags:
             gid = grade_id(cell, None)
             if not gid:
@@ -179,6 +187,8 @@ def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
             gid = grade_id(cell, None)
             if not gid:
                 raise ExerciseError(f"{md_path.name}: a written cell needs cvc.grade_id")
+            if "points" not in cvc:
+                raise ExerciseError(f"{md_path.name}: written cell {gid!r} needs cvc.points")
             _check_written(md_path, gid, cell.source)
             cell.metadata["nbgrader"] = {"grade": True, "solution": True, "locked": False,
                                          "points": float(cvc["points"]), "grade_id": gid,
@@ -198,6 +208,9 @@ def build_notebook(md_path: Path, assignment: str) -> BuiltNotebook:
         if cases_module is None or not hasattr(cases_module, cvc["cases"]):
             raise ExerciseError(f"{md_path.name}: cases.py has no {cvc['cases']!r}")
         make_cases = getattr(cases_module, cvc["cases"])
+        if "reference" not in target and "answers" not in target:
+            raise ExerciseError(f"{md_path.name}: solution cell {cvc['grades']!r}, graded by {cvc['grade_id']!r}, "
+                                "needs cvc.reference (a function) or cvc.answers (variable names)")
         if "reference" in target:
             function = _function_name(target["cell"].source)
             reference = inline.resolve(target["reference"])

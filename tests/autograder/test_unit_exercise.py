@@ -58,7 +58,7 @@ def code(meta: str, source: str) -> str:
 SOLUTION = code("tags: [solution]\ncvc: {grade_id: double, reference: solutions.cvc_unit_ref.double}", STUB)
 CHECK = code("tags: [tests]\ncvc: {grade_id: double-check, points: 2, grades: double, cases: double_cases}",
              "assert double([1]) == [2]")
-WRITTEN = '+++ {"tags": ["written"], "cvc": {"grade_id": "why", "points": 1}}\n\nModel answer.\n'
+WRITTEN = '+++ {"tags": ["written"], "cvc": {"grade_id": "why", "points": 1}}\n\n**Model answer.** Because.\n'
 
 
 @pytest.fixture(autouse=True)

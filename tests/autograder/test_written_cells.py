@@ -56,3 +56,21 @@ def test_a_question_inside_a_written_cell_is_refused(tmp_path):
 def test_a_heading_in_a_code_fence_of_the_model_answer_is_allowed(tmp_path):
     path = write(tmp_path, "\n```python\n# a comment, not a heading\nx = 1\n```\n")
     build_notebook(path, "tiny")
+
+
+def test_a_mistyped_tag_is_refused(tmp_path):
+    from autograder.authoring.exercise import ExerciseError, build_notebook
+
+    md = tmp_path / "typo.md"
+    md.write_text(HEADER + "```{code-cell} ipython3\n---\ntags: [solutoin]\ncvc: {grade_id: x}\n---\nx = 1\n```\n")
+    with pytest.raises(ExerciseError, match="solutoin"):
+        build_notebook(md, "a1")
+
+
+def test_a_written_cell_without_points_names_the_cell(tmp_path):
+    from autograder.authoring.exercise import ExerciseError, build_notebook
+
+    md = tmp_path / "nopoints.md"
+    md.write_text(HEADER + '+++ {"tags": ["written"], "cvc": {"grade_id": "why"}}\n\n**Model answer.** Because.\n')
+    with pytest.raises(ExerciseError, match="'why' needs cvc.points"):
+        build_notebook(md, "a1")
