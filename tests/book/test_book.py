@@ -90,6 +90,9 @@ def test_figures_carry_the_notes_numbers(built_book):
     text = text_of(page(built_book, "histogram-equalisation"))
     assert "Figure 3.5: Result of histogram equalisation" in text
     assert "3.2.3 Histogram Equalisation" in text
+    local = text_of(page(built_book, "local-global-operations"))
+    assert "Figure 3.6: A p × p neighbourhood" in local
+    assert "time ratio" not in local and "perf_counter" not in local   # counted, not timed
 
 
 def test_no_page_sources_and_no_download_button(built_book, course_of_book):
