@@ -131,7 +131,8 @@ def test_the_index_page_has_the_totals_and_the_pending_hand_grades(course):
     submit(course, "s1")
     html = feedback.render_index(course, A, "s1")
     assert "Score: 4.64 / 7" in html
-    assert "autograded 4.64 / 5" in html and "by hand 0 / 2" in html
+    assert "autograded 4.64 / 5" in html and "by hand – / 2" in html  # not graded yet is not a zero
+    assert "0 / 2" not in html
     assert "1 written answer not graded yet" in html
     assert "Part B · why gain? (2 points)" in html.split("Not graded yet")[1]
 
