@@ -97,6 +97,11 @@ def compare_array(got, want: np.ndarray, *, exact_dtype: bool, rtol: float, atol
             return f"has the wrong number of dimensions (expected {want.ndim})"
         if got.shape != want.shape:
             return "has the wrong shape"
+        if want.dtype.kind in "iu":
+            # An integral value is exact: 9, 9.0 and np.uint8(9) equal 9, but 123456800 is not
+            # 123456789 (a relative tolerance would let it pass). Python compares int and float exactly.
+            wrong = int(np.count_nonzero(got.astype(object) != want.astype(object)))
+            return f"values differ ({_share(wrong, want.size)})" if wrong else None
         got64, want64 = got.astype(np.float64), want.astype(np.float64)
         if np.isnan(got64).any():
             return "contains NaN"

@@ -77,27 +77,28 @@ class Finding:
     where: str
 
 
-TEXT_SUFFIXES = {".ipynb", ".html", ".py", ".txt", ".md", ".js", ".json", ".inv"}
-
-
 def student_facing_files(roots) -> list[Path]:
+    """Every file under ``roots``: any of them may carry code, whatever its name says."""
     files = []
     for root in roots:
-        root = Path(root)
-        files += [p for p in sorted(root.rglob("*")) if p.is_file() and p.suffix in TEXT_SUFFIXES | {".zip"}]
+        files += [p for p in sorted(Path(root).rglob("*")) if p.is_file()]
     return files
 
 
-def _texts(path: Path):
-    """``(name, text)`` of a student-facing file, or of every text member of a zip (the book's downloads)."""
-    if path.suffix != ".zip":
-        yield str(path), path.suffix, path.read_text(errors="replace")
+def _members(name: str, data: bytes, depth: int = 0):
+    """``(name, lower-case suffix, text)`` of a file, and of every member of a zip (nested ones too)."""
+    suffix = PurePosixPath(name).suffix.lower()
+    if data[:4] == b"PK\x03\x04" and depth < 3:
+        with zipfile.ZipFile(io.BytesIO(data)) as zf:
+            for member in zf.namelist():
+                yield from _members(f"{name}!{member}", zf.read(member), depth + 1)
         return
-    with zipfile.ZipFile(path) as zf:
-        for member in zf.namelist():
-            suffix = PurePosixPath(member).suffix
-            if suffix in TEXT_SUFFIXES:
-                yield f"{path}!{member}", suffix, zf.read(member).decode(errors="replace")
+    yield name, suffix, data.decode(errors="replace")
+
+
+def _texts(path: Path):
+    """``(name, suffix, text)`` of a student-facing file, or of every member of a zip (the book's downloads)."""
+    yield from _members(str(path), path.read_bytes())
 
 
 def scan(roots, windows: dict[str, str] | None = None, secrets=()) -> list[Finding]:
@@ -107,7 +108,10 @@ def scan(roots, windows: dict[str, str] | None = None, secrets=()) -> list[Findi
     for name, suffix, raw in (t for f in student_facing_files(roots) for t in _texts(f)):
         path = name
         if suffix == ".ipynb":
-            nb = json.loads(raw)
+            try:
+                nb = json.loads(raw)
+            except ValueError:
+                nb = {"cells": [{"source": raw, "outputs": []}]}
             raw = "\n".join("".join(c.get("source", "")) + json.dumps(c.get("outputs", [])) for c in nb["cells"])
         text = squash_text(raw)
         for window, where in windows.items():

@@ -92,3 +92,36 @@ def test_stock_autograde_lets_a_readable_submission_through(tmp_path):
     folder, path = submission(tmp_path, nbformat.writes(nbformat.v4.new_notebook()).encode())
     (folder / "timestamp.txt").write_text("2026-12-01 12:00:00.000000 UTC")
     preflight("a1", "s", [str(path)])
+
+
+def test_an_integral_answer_is_compared_exactly_by_value():
+    import numpy as np
+
+    from autograder.grading.scoring import compare_array
+
+    def verdict(got, want):
+        return compare_array(np.asarray(got), np.asarray(want), exact_dtype=False, rtol=1e-7, atol=1e-9,
+                             by_value=True)
+
+    assert verdict(9, 9) is None and verdict(9.0, 9) is None and verdict(np.uint8(9), 9) is None
+    assert verdict(123456800, 123456789) == "values differ (more than 10 % of them)"
+    assert verdict(float(2**62), 2**62 + 1) is not None  # a float cannot carry it
+    assert verdict([1.0, float("nan")], [1, 2]) is not None
+
+
+def test_the_scan_reads_every_member_of_a_zip_whatever_its_name(tmp_path):
+    import io
+    import zipfile
+
+    from autograder.qa.scan import reference_windows, scan
+
+    window = next(w for w in reference_windows() if "<" not in w and ">" not in w)
+    inner = io.BytesIO()
+    with zipfile.ZipFile(inner, "w") as zf:
+        zf.writestr("deep/README", window)
+    with zipfile.ZipFile(tmp_path / "download.zip", "w") as zf:
+        zf.writestr("a/X.PY", window)
+        zf.writestr("a/nested.zip", inner.getvalue())
+        zf.writestr("a/clean.txt", "nothing to see")
+    found = {f.file.split("!", 1)[1] for f in scan([tmp_path])}
+    assert {"a/X.PY", "a/nested.zip!deep/README"} <= found and "a/clean.txt" not in found
