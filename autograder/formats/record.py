@@ -149,3 +149,9 @@ def read(course, assignment: str, student: str) -> GradingRecord:
     if not path.exists():
         return GradingRecord(assignment, student)
     return GradingRecord.from_json(path.read_text())
+
+
+def recorded_students(course, assignment: str) -> list[str]:
+    """Every student with a record for ``assignment``."""
+    folder = path_of(course, assignment, "_").parent.parent
+    return sorted(p.parent.name for p in folder.glob("*/record.json")) if folder.exists() else []

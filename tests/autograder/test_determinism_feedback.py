@@ -51,8 +51,7 @@ def feedback_pages(course):
 
 def whole_records(course):
     """Every grading record of the course, as typed data (kinds, cases, visible output...)."""
-    folder = course.root / "grading" / "records" / ASSIGNMENT
-    return {p.stem: records.read(course, ASSIGNMENT, p.stem) for p in sorted(folder.glob("*.json"))}
+    return {s: records.read(course, ASSIGNMENT, s) for s in records.recorded_students(course, ASSIGNMENT)}
 
 
 def test_every_graded_student_has_a_record_and_nobody_else(two_courses):
@@ -114,10 +113,13 @@ def test_feedback_has_no_hidden_source_traceback_input_or_expected(two_courses):
     secrets = hidden_secrets(serial)
     assert secrets
     pages = feedback_pages(serial)
-    assert len(pages) == len(names)
+    # Per student: the notebook's page, the assignment's index page, and the exchange's timestamp.
+    notebook_pages = [k for k in pages if k.endswith("/histogram_equalisation.html")]
+    assert len(notebook_pages) == len(names)
+    assert len([k for k in pages if k.endswith("/index.html")]) == len(names)
     for key, page in pages.items():
         assert leaks(page, secrets) == [], key
-        assert "Score:" in page
+    assert all("Score:" in pages[k] for k in notebook_pages)
 
 
 def test_feedback_scan_positive_control(two_courses):
@@ -131,8 +133,9 @@ def test_feedback_scan_positive_control(two_courses):
 def test_feedback_shows_scores_verdicts_and_visible_messages(two_courses):
     serial, _, _ = two_courses
     page = (serial.feedback("mutant", ASSIGNMENT) / "histogram_equalisation.html").read_text()
-    assert "Part B · <code>equalize_histogram</code>: 4.36 / 6" in page
-    assert "rounding tie" in page and "values differ" in page
+    # The sample class's mutant counts M * M pixels: right for square images only.
+    assert "Part B · <code>equalize_histogram</code>: 2.18 / 6" in page
+    assert "random 7x5, L=8" in page and "values differ" in page
     assert "OK: every gray level of the example maps as expected" in page
     invalid = (serial.feedback("invalid-json", ASSIGNMENT) / "histogram_equalisation.html").read_text()
     assert "not valid JSON" in invalid
@@ -150,6 +153,6 @@ def test_report_has_plots_and_counts(two_courses):
     assert f"({len(names) + len(HANGS)} submissions)" in page
     kinds = Counter(r.kind.value for rec in whole_records(serial).values() for r in rec.reasons())
     assert kinds[Kind.TAMPERED.value] == 2 and kinds[Kind.UNREADABLE.value] == 1
-    for kind in Kind:
-        assert f"<li>{kind.value}: {kinds[kind.value]}</li>" in page, kind
+    for kind in Kind:  # each kind that occurred, with its count; none that did not
+        assert (f"<li>{kind.value}: {kinds[kind.value]}</li>" in page) == bool(kinds[kind.value]), kind
     assert "values differ" in page
