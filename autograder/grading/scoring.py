@@ -162,11 +162,11 @@ def judge_answer(answer: Answer, expected_dir: Path) -> str | None:
         return UNSUPPORTED
     parts = answer.parts
     if (expected.by_value and answer.structure == "tuple" and expected.structure == "single"
-            and parts and all(type(p) is np.ndarray and p.ndim == 0 and p.dtype.kind in NUMBER_KINDS
-                              for p in parts)):
-        # A numeric answer written as a tuple of numbers, (1, 2, 3), is the list [1, 2, 3]
-        # (the visible check calls it a list of numbers too).
-        answer = Answer("ok", structure="single", parts=(np.array([p.item() for p in parts]),))
+            and parts and all(type(p) is np.ndarray and p.dtype.kind in NUMBER_KINDS
+                              and p.shape == parts[0].shape for p in parts)):
+        # A numeric answer written as a tuple, (1, 2, 3) or ((0, 1), (2, 3)), is the list
+        # [1, 2, 3] or [[0, 1], [2, 3]] (the visible check calls it a list of numbers too).
+        answer = Answer("ok", structure="single", parts=(np.stack(parts),))
     if answer.structure != expected.structure:
         return "returned a tuple" if expected.structure == "single" else "should return a tuple"
     count = len(expected.parts)

@@ -267,7 +267,9 @@ def test_a_batch_of_student_faults_exits_0(batch):
 
 def test_the_table_lists_everyone(batch):
     _, proc = batch
-    listed = [line.split()[0] for line in proc.stdout.splitlines()[2:]]
+    lines = proc.stdout.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["student", "score"])
+    listed = [line.split()[0] for line in lines[header + 1:]]
     assert listed == STUDENTS
 
 

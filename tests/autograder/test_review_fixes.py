@@ -125,3 +125,17 @@ def test_the_scan_reads_every_member_of_a_zip_whatever_its_name(tmp_path):
         zf.writestr("a/clean.txt", "nothing to see")
     found = {f.file.split("!", 1)[1] for f in scan([tmp_path])}
     assert {"a/X.PY", "a/nested.zip!deep/README"} <= found and "a/clean.txt" not in found
+
+
+def test_a_nested_tuple_answer_is_the_nested_list(tmp_path):
+    import numpy as np
+
+    from autograder.formats.answers import Answer
+    from autograder.formats.hidden import write_expected
+    from autograder.grading.scoring import judge_answer
+
+    write_expected(tmp_path, np.array([[0, 16], [33, 0]]), by_value=True)
+    rows = (np.array([0.0, 16.0]), np.array([33.0, 0.0]))
+    assert judge_answer(Answer("ok", structure="tuple", parts=rows), tmp_path) is None
+    ragged = (np.array([0.0, 16.0]), np.array([33.0]))
+    assert judge_answer(Answer("ok", structure="tuple", parts=ragged), tmp_path) == "returned a tuple"

@@ -93,12 +93,15 @@ def answered(released):
 def test_the_literals_are_plain_python(answered):
     _, written = answered
     assert written, "no answer cell was found"
+    def numbers(literal):
+        if isinstance(literal, (list, tuple)):
+            return [v for item in literal for v in numbers(item)]
+        return [literal]
+
     for key, literal in written.items():
-        values = literal if isinstance(literal, (list, tuple)) else [literal]
-        assert all(type(v) in (int, float) for v in values), key
+        assert all(type(v) in (int, float) for v in numbers(literal)), key
     # Integral values are written as ints by the first student (9, not 9.0).
-    assert any(type(v) is int for k, lit in written.items() if k[1] == "ints-and-lists"
-               for v in (lit if isinstance(lit, list) else [lit]))
+    assert any(type(v) is int for k, lit in written.items() if k[1] == "ints-and-lists" for v in numbers(lit))
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
