@@ -151,6 +151,7 @@ def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds, whole_box=False):
                 cases = left[1:]
         os.close(os.open(os.path.join(answers_dir, "done"), flags, 0o600))
 
+    _cvc_preload(globals())
     if whole_box:
         # Inside the box's own PID namespace, -1 is every process but this kernel and
         # the namespace's init: processes the student left behind (a fork bomb's idle
@@ -178,3 +179,52 @@ def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds, whole_box=False):
         finally:
             os._exit(0)
     os.waitpid(pid, 0)
+
+
+def _cvc_preload(namespace):
+    """Import, here in the kernel, what the student's functions would import while the cases run.
+
+    In an armed process a module not loaded yet is read from its ``.pyc`` (``marshal.loads``),
+    which the guard cannot tell from loading forged code, so it ends the test: an honest
+    ``import statistics`` inside a function, or ``scipy.stats.norm`` after a bare
+    ``import scipy`` (scipy loads its submodules on first use), would score 0. Importing
+    them in the student's own, unarmed kernel gives the student nothing new.
+    """
+    import dis
+    import types
+
+    codes, modules = [], []
+    for value in list(namespace.values()):
+        if isinstance(value, types.ModuleType):
+            modules.append(value)
+        elif isinstance(value, types.FunctionType):
+            codes.append(value.__code__)
+        elif isinstance(value, type):
+            codes.extend(v.__code__ for v in vars(value).values() if isinstance(v, types.FunctionType))
+    seen, names = set(), set()
+    while codes:
+        code = codes.pop()
+        if code in seen:
+            continue
+        seen.add(code)
+        names.update(code.co_names)
+        codes.extend(c for c in code.co_consts if isinstance(c, types.CodeType))
+        for instruction in dis.get_instructions(code):
+            if instruction.opname == "IMPORT_NAME":
+                _cvc_try_import(instruction.argval)
+    for module in modules:
+        for name in names:
+            if not hasattr(module, "__path__"):
+                break  # not a package: it has no submodules to load
+            if name not in vars(module):
+                _cvc_try_import(f"{module.__name__}.{name}")
+
+
+def _cvc_try_import(name):
+    import importlib.util
+
+    try:
+        if importlib.util.find_spec(name) is not None:
+            __import__(name)
+    except BaseException:  # noqa: BLE001 - the student's own code, run as the student would
+        pass

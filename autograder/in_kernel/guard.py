@@ -402,7 +402,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
          gettrace, parent, plan_path, ns, snapshot, packages, multiarray, function_type, method_type,
          module_type, frozenset_, dict_, getattr_, count, profile, thread_starts, modules, str_type,
          list_type, type_, tuple_, getppid, freeze, allowed_files, guard_codes, sigmask, block, setmask,
-         every_signal) = self
+         every_signal, vars_) = self
         if getpid() == parent:
             return
         try:
@@ -472,11 +472,20 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                 target = None
                 if parts[0] == "numpy" and numpy_names:
                     target = numpy_names.get(parts[1]) if parts[1:] else None
-                    for part in parts[2:]:
-                        target = getattr_(target, part, None)
+                    first = 2
                 else:
                     target = modules.get(parts[0])
-                    for part in parts[1:]:
+                    first = 1
+                prefix = ".".join(parts[:first])
+                for part in parts[first:]:
+                    prefix = prefix + "." + part
+                    if type_(target) is module_type:
+                        # Only what is loaded: getattr on a module runs its __getattr__,
+                        # and scipy's imports a lazy submodule (scipy.signal) here, in the
+                        # armed child, which the trap ends with 117 for an honest answer.
+                        loaded = modules.get(prefix)
+                        target = loaded if loaded is not None else vars_(target).get(part)
+                    else:
                         target = getattr_(target, part, None)
                 if target is None or type_(target) is module_type:
                     # A banned module, imported or not: its directory and its C functions' module.
@@ -563,7 +572,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                  types.MethodType(_freeze, freeze_state), allowed_files,
                  # The guard's own functions were compiled before cells were renamed.
                  frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}),
-                 signal.pthread_sigmask, signal.SIG_BLOCK, signal.SIG_SETMASK, frozenset(signal.valid_signals()))
+                 signal.pthread_sigmask, signal.SIG_BLOCK, signal.SIG_SETMASK, frozenset(signal.valid_signals()), vars)
     sys.addaudithook(types.MethodType(_hook, hook_state))
     os.register_at_fork(after_in_child=types.MethodType(_arm, arm_state))
     globals().pop("_cvc_install_guard", None)

@@ -156,6 +156,15 @@ def collect(k, function, banned, args=None, kwargs=None, plan_functions=None):
     return status, results
 
 
+def test_a_loaded_package_does_not_load_its_lazy_submodules_when_armed(fresh_guarded):
+    # scipy loads submodules on first attribute access: resolving the banned "scipy.signal"
+    # with getattr imported it in the armed child, which the trap ended (117) for an honest answer.
+    fresh_guarded.run("import scipy.stats")
+    status, results = collect(fresh_guarded, "honest", ["scipy.signal", "scipy.ndimage.convolve"])
+    assert status == 0
+    assert "scipy.signal" not in fresh_guarded.run("import sys\nprint(sorted(sys.modules))")
+
+
 def test_an_honest_function_runs_armed(guarded):
     status, results = collect(guarded, "honest", HIST_BANNED)
     assert status == 0
