@@ -18,23 +18,30 @@ class Mutant:
     exactly once in that function's own code, not counting the functions and
     classes defined inside it, so the same text elsewhere in the cell (another
     helper, a docstring of another function) is never edited by mistake.
+
+    A numeric-answer cell holds no function, only ``name = value`` lines:
+    there ``function`` is ``None`` and ``find`` must occur exactly once in the
+    whole cell (``"option = "`` -> ``"option = 5 - "``, a wrong choice).
     """
 
     name: str
     grade_id: str  # the solution cell it edits
-    function: str  # the function, in that cell, whose body holds the edit
+    function: str | None  # the function, in that cell, whose body holds the edit; None for an answers cell
     find: str
     replace: str
     passes_visible: bool
     note: str = ""
 
     def apply(self, source: str) -> str:
-        (start, end), nested = function_spans(source, self.function)
+        if self.function is None:
+            (start, end), nested = (0, len(source)), []
+        else:
+            (start, end), nested = function_spans(source, self.function)
         hits = [at for at in _occurrences(source, self.find, start, end)
                 if not any(a < at + len(self.find) and at < b for a, b in nested)]
         if len(hits) != 1:
             raise ValueError(f"mutant {self.name}: {self.find!r} occurs {len(hits)} times "
-                             f"in the body of {self.function}")
+                             f"in the body of {self.function or 'the answers cell'}")
         at = hits[0]
         return source[:at] + self.replace + source[at + len(self.find):]
 

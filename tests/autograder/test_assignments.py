@@ -124,6 +124,10 @@ def test_every_mutant_is_one_edit_inside_its_function(assignment):
     for mutant in catalogue(assignment):
         source = cells[mutant.grade_id]
         mutated = mutant.apply(source)
+        if mutant.function is None:
+            # An answers cell: one edit of its name = value lines, which still parse.
+            assert "def " not in source and mutated != source and compile(mutated, mutant.name, "exec"), mutant.name
+            continue
         (start, end), _ = function_spans(source, mutant.function)
         # Everything outside the named function is untouched, and the result still parses.
         assert mutated[:start] == source[:start], mutant.name
@@ -144,6 +148,11 @@ def test_a_mutant_edits_only_the_body_of_its_function():
                     "round_half_up(scaled)", "np.round(scaled)", passes_visible=False)
     with pytest.raises(ValueError, match="0 times"):
         nested.apply(source)
+    answers = "### BEGIN SOLUTION\noption = 3\nother_option = 1\n### END SOLUTION"
+    assert Mutant("wrong-choice", "answers", None, "\noption = ", "\noption = 5 - ",
+                  passes_visible=True).apply(answers).split("\n")[1] == "option = 5 - 3"
+    with pytest.raises(ValueError, match="2 times in the body of the answers cell"):
+        Mutant("twice", "answers", None, "option = ", "option = 5 - ", passes_visible=True).apply(answers)
     with pytest.raises(ValueError, match="definitions of 'no_such_function'"):
         Mutant("missing", "equalize-histogram", "no_such_function", "x", "y", passes_visible=False).apply(source)
 
