@@ -58,7 +58,7 @@ MUTANTS = [
     Mutant("blur-times-depth", "blur-answers", None, "blur_far_px = ", "blur_far_px = 225 * ",
            passes_visible=True, note="blur growing with depth (f v t Z / const) instead of falling"),
     Mutant("blur-exposure-in-ms", "blur-answers", None, "sharp_beyond_m = ", "sharp_beyond_m = 1000 * ",
-           passes_visible=True, note="the exposure taken in milliseconds"),
+           passes_visible=False, note="the exposure taken in milliseconds: 120000 m, out of the plausible range"),
     Mutant("pixel-answers-from-top", "pixel-answers", None, "big_row = ", "big_row = 47 - ",
            passes_visible=True, note="row 7 counted from the top, from 1 (6), instead of from the bottom"),
 ]
