@@ -3,6 +3,14 @@ root: book/intro
 parts:
   - caption: Chapters
     chapters:
+      - file: book/ch1/index
+        sections:
+          - file: book/ch1/challenge
+          - file: book/ch1/history
+          - file: book/ch1/seeing
+          - file: book/ch1/looking
+          - file: book/ch1/everyday
+          - file: book/ch1/review
       - file: book/ch2/index
         sections:
           - file: book/ch2/lighting

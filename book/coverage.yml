@@ -17,19 +17,25 @@ pending:
 #   kind: `generated` (an image drawn by an executed cell) or `replacement` (what stands in, in `note`);
 #   uncaptioned: the notes use the number but lost (or never had) its caption.
 figures:
-  "1.1": {page: pending, kind: generated}
-  "1.2": {page: pending, kind: generated}
-  "1.3": {page: pending, kind: generated}
-  "1.4": {page: pending, kind: generated}
-  "1.5": {page: pending, kind: generated}
-  "1.6": {page: pending, kind: generated, uncaptioned: true}
-  "1.7": {page: pending, kind: generated, uncaptioned: true}
-  "1.8": {page: pending, kind: generated}
-  "1.9": {page: pending, kind: generated}
-  "1.10": {page: pending, kind: generated}
-  "1.11": {page: pending, kind: generated, uncaptioned: true}
-  "1.12": {page: pending, kind: generated}
-  "1.13": {page: pending, kind: generated}
+  # Chapter 1 of the notes numbers no heading but 1.7.1 and 1.7.2; the book numbers its sections:
+  # 1.1 why vision is hard (inverse problem), 1.2 disciplines and applications (book/ch1/challenge);
+  # 1.3 history, 1.3.1-1.3.6 Summer Vision Project, Hubel & Wiesel, Marr, Neocognitron, LeNet-5,
+  # deep learning (book/ch1/history); 1.4 ambient light, 1.5 illusions, 1.6 tasks, 1.6.1 projection
+  # (book/ch1/seeing); 1.7 with the notes' 1.7.1-1.7.2 (book/ch1/looking); 1.8.1-1.8.5 sun pictures,
+  # line drawings, motion blur, raindrops, wet sand (book/ch1/everyday). See book/instructors.md.
+  "1.1": {page: book/ch1/seeing, kind: generated}
+  "1.2": {page: book/ch1/seeing, kind: generated}
+  "1.3": {page: book/ch1/seeing, kind: generated}
+  "1.4": {page: book/ch1/looking, kind: generated}
+  "1.5": {page: book/ch1/looking, kind: generated}
+  "1.6": {page: book/ch1/looking, kind: generated, uncaptioned: true, note: "the notes' richly detailed picture (a room of chairs); the Hubble deep field of skimage.data stands in"}
+  "1.7": {page: book/ch1/looking, kind: generated, uncaptioned: true, note: "patches of Figure 1.6 shown as small images of their own"}
+  "1.8": {page: book/ch1/everyday, kind: generated}
+  "1.9": {page: book/ch1/everyday, kind: generated}
+  "1.10": {page: book/ch1/everyday, kind: generated}
+  "1.11": {page: book/ch1/everyday, kind: generated, uncaptioned: true, note: "the notes' motion-blur photograph, which review question 10 calls Figure 11; captioned here as Figure 1.11"}
+  "1.12": {page: book/ch1/everyday, kind: generated}
+  "1.13": {page: book/ch1/everyday, kind: generated}
   "2.1": {page: book/ch2/lighting, kind: generated}
   "2.2": {page: book/ch2/lighting, kind: generated}
   "2.3": {page: book/ch2/pinhole-camera, kind: generated}

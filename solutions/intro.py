@@ -227,16 +227,17 @@ def crescent_width(distance, *, offset_deg, sun_deg=SUN_DEG, moon_deg=SUN_DEG):
         d from the gap to the ground along the rays, above 0, in mm.
     offset_deg : float
         delta, the angle between the sun's and the moon's centres, in
-        degrees, from ``|r_s - r_m|`` (a ring or total cover) to
-        ``r_s + r_m`` (first contact).
+        degrees, from 0 (centred: a total eclipse, or a ring when the moon
+        is the smaller) to ``r_s + r_m`` (first contact).
     sun_deg, moon_deg : float, optional
         The two angular diameters in degrees, above 0 (0.53 each by default).
 
     Returns
     -------
     width : float
-        In the unit of ``distance``: from 0 (total cover, or a ring's thin
-        side when the moon is the smaller) to the full spot diameter.
+        In the unit of ``distance``: from 0 (total cover) to the full spot
+        diameter; for a smaller moon inside the sun's disc, the ring's width
+        on the side away from the moon.
 
     Examples
     --------
@@ -247,9 +248,8 @@ def crescent_width(distance, *, offset_deg, sun_deg=SUN_DEG, moon_deg=SUN_DEG):
     offset = check_nonnegative(offset_deg, "offset_deg")
     r_sun = check_positive(sun_deg, "sun_deg") / 2.0
     r_moon = check_positive(moon_deg, "moon_deg") / 2.0
-    if not abs(r_sun - r_moon) <= offset <= r_sun + r_moon:
-        raise ValueError(f"offset_deg must lie in [{abs(r_sun - r_moon):g}, {r_sun + r_moon:g}] "
-                         f"(the discs overlap), got {offset}")
+    if not offset <= r_sun + r_moon:
+        raise ValueError(f"offset_deg must be at most {r_sun + r_moon:g} (the discs overlap), got {offset}")
     near_edge = max(offset - r_moon, -r_sun)
     return float(distance * (np.tan(np.radians(r_sun)) + np.tan(np.radians(near_edge))))
 
