@@ -32,7 +32,7 @@ def test_every_section_of_the_chapter_has_its_heading():
                     "## 1.3.3 Marr's Three Levels", "## 1.3.4 The Neocognitron", "## 1.3.5 LeNet-5",
                     "## 1.3.6 The Deep-Learning Era", "## 1.4 Ambient Light", "## 1.5 Seeing Is Interpreting",
                     "## 1.6 The Tasks of Vision", "### 1.6.1 Perspective and Parallel Projection",
-                    "## 1.7.1 Looking at Individual Pixels", "## 1.7.2 The More You Look, the More You See",
+                    "## 1.7.1 Looking at Individual Pixels", "## 1.7.2 Look Longer, See More",
                     "## 1.8.1 Pictures of the Sun", "## 1.8.2 Line Drawings", "## 1.8.3 Motion Blur and Depth",
                     "## 1.8.4 Raindrops as a Light-Field Camera", "## 1.8.5 Why Does Wet Sand Look Dark?"):
         assert heading in TEXT, heading
