@@ -491,7 +491,7 @@ def checker_shadow(*, squares=6, square_px=20, light=200, dark=80, shadow=0.4, p
     rows, cols = np.mgrid[0:size, 0:size]
     reflectance = np.where((rows // square_px + cols // square_px) % 2 == 0, dark, light).astype(np.float64)
     b_row, b_col = squares - 2, squares - 3
-    centre = ((b_row + 0.5) * square_px, (b_col + 0.5) * square_px)
+    centre = ((2 * b_row + 1) * square_px / 2, (2 * b_col + 1) * square_px / 2)   # the middle of square B
     core = _disc(size, 1.6 * square_px, centre).astype(np.float64)
     cover = gaussian_blur(core, penumbra_px, mode="nearest")
     illumination = 1.0 - (1.0 - shadow) * cover
