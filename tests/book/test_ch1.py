@@ -58,6 +58,8 @@ def test_checker_shadow_squares_a_and_b_have_exactly_equal_pixels():
     image, a, b = checker_shadow()
     assert np.array_equal(image[a], image[b])
     assert image[a].size == 18 * 18 and int(image[a][0, 0]) == 80
+    # The whole 20 x 20 squares (A at square (1, 1), B at (4, 3)), not only their inner pixels.
+    assert np.array_equal(image[20:40, 20:40], image[80:100, 60:80]) and (image[20:40, 20:40] == 80).all()
     # The page's numbers: lit light squares 200, dark 80, shadow core 40 %.
     assert "200 × 0.4 is exactly A's 80" in PAGES["seeing"]
 
