@@ -29,7 +29,7 @@ from scipy.ndimage import maximum_filter
 from ._validate import as_real_array, check_finite_number, check_int, check_nonnegative, check_positive
 from .edges.canny import _unit_range
 from .edges.gradients import gradient
-from .filtering import gaussian_blur
+from .filtering import gaussian_blur, gaussian_kernel
 
 # Region classes of classify_eigenvalues (Fig. 3.30).
 REGIONS = ("flat", "edge", "corner")
@@ -43,9 +43,16 @@ def _second_moment(image, sigma):
     """Private kernel of :func:`second_moment_matrix` on a validated image."""
     work, _ = _unit_range(image)
     ix, iy = gradient(work, operator="sobel", mode="constant")
-    mxx = gaussian_blur(ix * ix, sigma, truncate=4.0, mode="constant")
-    mxy = gaussian_blur(ix * iy, sigma, truncate=4.0, mode="constant")
-    myy = gaussian_blur(iy * iy, sigma, truncate=4.0, mode="constant")
+    # The three products are blurred in one call, stacked one above the other with r zero rows
+    # between them (r the kernel's radius): with zero padding that gap is exactly the padding each
+    # would get alone, so the sums are the same terms in the same order, in a third of the calls.
+    rows = work.shape[0]
+    gap = gaussian_kernel(sigma, truncate=4.0, ndim=1).size // 2
+    stacked = np.zeros((3 * rows + 2 * gap, work.shape[1]), dtype=ix.dtype)
+    for i, product in enumerate((ix * ix, ix * iy, iy * iy)):
+        stacked[i * (rows + gap):i * (rows + gap) + rows] = product
+    blurred = gaussian_blur(stacked, sigma, truncate=4.0, mode="constant")
+    mxx, mxy, myy = (blurred[i * (rows + gap):i * (rows + gap) + rows] for i in range(3))
     return mxx, mxy, myy
 
 
@@ -388,15 +395,24 @@ def _peaks(response, min_distance, threshold, exclude_border):
         candidate[:, :border] = candidate[:, response.shape[1] - border:] = False
     rows, cols = np.nonzero(candidate)
     order = np.argsort(-response[rows, cols], kind="stable")  # strongest first, ties in raster order
-    rows, cols = rows[order], cols[order]
-    kept = []
-    taken = np.zeros(response.shape, dtype=bool)
-    for r, c in zip(rows.tolist(), cols.tolist()):
-        if taken[r, c]:
-            continue  # within min_distance of a stronger (or equal, earlier) corner: a plateau
-        kept.append((r, c))
-        taken[max(r - min_distance, 0):r + min_distance + 1, max(c - min_distance, 0):c + min_distance + 1] = True
+    # Equal maxima of a plateau: as scikit-image, two greedy passes (strongest first) drop the
+    # candidates closer than d, then those at d or closer, to one already kept.
+    kept = list(zip(rows[order].tolist(), cols[order].tolist()))
+    for reach in (min_distance - 1, min_distance):
+        kept = _spaced(kept, response.shape, reach)
     return np.array(kept, dtype=np.int64).reshape(-1, 2)
+
+
+def _spaced(points, shape, reach):
+    """Keep points in order, dropping those within ``reach`` rows and columns of one kept."""
+    kept = []
+    taken = np.zeros(shape, dtype=bool)
+    for r, c in points:
+        if taken[r, c]:
+            continue
+        kept.append((r, c))
+        taken[max(r - reach, 0):r + reach + 1, max(c - reach, 0):c + reach + 1] = True
+    return kept
 
 
 def corner_peaks(response, *, min_distance=1, threshold_abs=None, threshold_rel=None, exclude_border=True):
@@ -406,8 +422,10 @@ def corner_peaks(response, *, min_distance=1, threshold_abs=None, threshold_rel=
     window around it (d = ``min_distance``; the window is extended beyond the
     border by repeating the edge pixels), its value is above the threshold,
     and, with ``exclude_border``, it lies at least d pixels from the border.
-    Equal maxima closer than d to a kept one (a plateau) are dropped,
-    strongest first, ties in raster order. As
+    Of equal maxima near each other (a plateau), going strongest first and
+    ties in raster order, those closer than d to a kept one are dropped, then
+    of the rest those at distance d or closer (the distance being the larger
+    of the row and column differences). As
     ``skimage.feature.corner_peaks(response, min_distance=d, ...)``.
 
     Parameters
