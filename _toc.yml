@@ -24,6 +24,8 @@ parts:
           - file: book/ch3/second-derivatives
           - file: book/ch3/noise-and-gaussian-derivatives
           - file: book/ch3/canny
+          - file: book/ch3/corners
+          - file: book/ch3/hough
           - file: book/ch3/review
   - caption: Appendices
     chapters:

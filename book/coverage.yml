@@ -6,11 +6,11 @@
 pending:
   sections: [
     "2.4", "2.4.1", "2.4.2", "2.4.3", "2.5", "2.5.1", "2.5.2", "2.5.3", "2.6", "2.6.1", "2.6.2", "2.6.3",
-    "2.7", "2.7.1", "2.8", "2.8.1", "3.12", "3.12.1", "3.12.2", "3.12.3", "3.12.4", "3.12.5", "3.12.6",
-    "3.13", "3.13.1", "3.13.2", "3.13.3", "3.13.4", "3.14", "3.14.1", "3.14.2", "3.14.3", "3.14.4", "3.14.5",
+    "2.7", "2.7.1", "2.8", "2.8.1",
+    "3.14", "3.14.1", "3.14.2", "3.14.3", "3.14.4", "3.14.5",
     "3.14.6"]
   equations: [
-    "2.10", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16", "2.17", "3.34", "3.35", "3.36", "3.37"]
+    "2.10", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16", "2.17"]
 
 # Every figure number of the notes and where the book shows it:
 #   page: the page whose figure carries the caption "Figure N: ..." (`pending` until its chapter lands);
@@ -81,20 +81,20 @@ figures:
   "3.23": {page: book/ch3/canny, kind: generated}
   "3.24": {page: book/ch3/canny, kind: generated}
   "3.25": {page: book/ch3/canny, kind: generated}
-  "3.26": {page: pending, kind: generated}
-  "3.27": {page: pending, kind: generated}
-  "3.28": {page: pending, kind: generated}
-  "3.29": {page: pending, kind: generated, uncaptioned: true}
-  "3.30": {page: pending, kind: generated}
-  "3.31": {page: pending, kind: generated}
-  "3.32": {page: pending, kind: generated}
-  "3.33": {page: pending, kind: generated}
-  "3.34": {page: pending, kind: generated, uncaptioned: true}
-  "3.35": {page: pending, kind: generated}
-  "3.36": {page: pending, kind: generated}
-  "3.37": {page: pending, kind: generated}
-  "3.38": {page: pending, kind: generated, uncaptioned: true}
-  "3.39": {page: pending, kind: generated, uncaptioned: true}
+  "3.26": {page: book/ch3/corners, kind: generated}
+  "3.27": {page: book/ch3/corners, kind: generated}
+  "3.28": {page: book/ch3/corners, kind: generated}
+  "3.29": {page: book/ch3/corners, kind: generated, uncaptioned: true}
+  "3.30": {page: book/ch3/corners, kind: generated}
+  "3.31": {page: book/ch3/corners, kind: generated}
+  "3.32": {page: book/ch3/corners, kind: generated}
+  "3.33": {page: book/ch3/corners, kind: generated}
+  "3.34": {page: book/ch3/hough, kind: generated, uncaptioned: true}
+  "3.35": {page: book/ch3/hough, kind: generated}
+  "3.36": {page: book/ch3/hough, kind: generated}
+  "3.37": {page: book/ch3/hough, kind: generated}
+  "3.38": {page: book/ch3/hough, kind: generated, uncaptioned: true}
+  "3.39": {page: book/ch3/hough, kind: generated, uncaptioned: true}
   "3.40": {page: pending, kind: generated}
   "3.41": {page: pending, kind: generated}
   "3.42": {page: pending, kind: generated}

@@ -29,15 +29,17 @@ MUTANTS = [
            note="int16 -32768 becomes -32768/32767, not -1: only a signed image shows it"),
     # corner_peaks
     Mutant("peaks-window-too-small", "corner-peaks", "_peaks",
-           "size = 2 * min_distance + 1", "size = min_distance + 1", passes_visible=False,
-           note="a window of d + 1 instead of 2d + 1: the visible 3.0 near 5.0 survives"),
+           "size = 2 * min_distance + 1", "size = min_distance + 1", passes_visible=True,
+           note="a window of d + 1 instead of 2d + 1: on the visible map the spacing passes still drop the "
+                "3.0 next to the 5.0; a neighbour farther than d / 2 but not stronger shows it"),
     Mutant("peaks-border-kept", "corner-peaks", "corner_peaks",
            "return _peaks(response, min_distance, threshold, bool(exclude_border))",
            "return _peaks(response, min_distance, threshold, False)", passes_visible=False,
            note="never excludes the border: the visible 9.0 on row 0 appears"),
     Mutant("peaks-at-or-above", "corner-peaks", "_peaks",
            "candidate = local_max & (response > threshold)", "candidate = local_max & (response >= threshold)",
-           passes_visible=False, note="'>=' for the threshold: the visible map's zero background becomes corners"),
+           passes_visible=True, note="'>=' for the threshold: every visible window holds a peak, so no zero "
+                                     "background pixel is a maximum; a maximum equal to threshold_abs shows it"),
     Mutant("peaks-one-spacing-pass", "corner-peaks", "_peaks",
            "for reach in (min_distance - 1, min_distance):", "for reach in (min_distance,):", passes_visible=True,
            note="one greedy pass at distance <= d: differs only on a plateau such as 1, 0, 1, 1 with d = 2"),
