@@ -22,6 +22,10 @@ N_ORIENTATIONS = 180
 # review_hough.ipynb, R1: one peak of a scikit-image accumulator, and R3.
 PEAK_THETA_DEG, PEAK_RHO = -30.0, -12.0
 SMALL, LARGE = (300, 400), (600, 800)
+# review_hough.ipynb, R5: peaks by hand (rho -3 .. 3 down the rows, theta -90 .. 60 degrees across).
+PEAK_ACCUMULATOR = [[0, 0, 0, 0, 3, 0], [9, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 6, 5, 0, 0],
+                    [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 7], [0, 0, 0, 4, 0, 0]]
+PEAK_THRESHOLD = 3
 
 
 def hough_answers():
@@ -53,6 +57,13 @@ def growth_answers():
         return accumulator_size(kind, LARGE, **{**kw, **big}) / accumulator_size(kind, SMALL, **kw)
     return {"growth_line": ratio("line"), "growth_circle": ratio("circle", n_sizes=100),
             "growth_ellipse": ratio("ellipse", n_sizes=100, n_angles=90)}
+
+
+def peaks_by_hand_answers():
+    votes, theta, rho = hough_line_peaks(np.array(PEAK_ACCUMULATOR), np.deg2rad(np.arange(-90.0, 90.0, 30.0)),
+                                         np.arange(-3.0, 4.0), min_distance=1, min_angle=1, threshold=PEAK_THRESHOLD)
+    return {"n_peaks": len(votes), "peak_votes": [int(v) for v in votes],
+            "peak_theta_deg": [float(t) for t in np.degrees(theta)], "peak_rho": [float(r) for r in rho]}
 
 
 def _segments(shape, segments):
