@@ -6,8 +6,9 @@ and OpenCV. A homography H (3 x 3, ``H[2, 2] = 1``) maps ``(x, y)`` to
 
 * :func:`fit_homography`: the direct linear transform. Each pair gives two rows
   of ``A h = 0``; h is the right singular vector of the smallest singular value.
-  Both point sets are first normalised (Hartley: centroid at 0, mean distance
-  sqrt(2)), which makes the least-squares problem well conditioned.
+  Both point sets are first normalised (Hartley: centroid at 0, root-mean-square
+  distance sqrt(2), as skimage does; Hartley's paper scales the mean distance),
+  which makes the least-squares problem well conditioned.
 * :func:`ransac_homography`: repeatedly fit 4 random pairs, count the pairs that
   the fit maps within ``threshold`` pixels, keep the largest consensus and refit on it.
 * :func:`warp_image` and :func:`stitch`: inverse mapping with bilinear
@@ -29,7 +30,7 @@ def _points(value, name):
 
 def _normaliser(points):
     centre = points.mean(axis=0)
-    spread = np.sqrt(((points - centre) ** 2).sum(axis=1)).mean()
+    spread = np.sqrt(((points - centre) ** 2).sum(axis=1).mean())
     scale = np.sqrt(2) / spread if spread > 0 else 1.0
     return np.array([[scale, 0, -scale * centre[0]], [0, scale, -scale * centre[1]], [0, 0, 1.0]])
 

@@ -105,13 +105,13 @@ def difference_of_gaussians(octave):
 
 
 def _upsample(image, factor):
-    """Bilinear enlargement, pixel centres aligned (as ``skimage.transform.rescale(order=1)``)."""
+    """Bilinear enlargement, pixel centres aligned, mirrored border (as ``skimage.transform.rescale(order=1)``)."""
     if factor == 1:
         return image
     rows = (np.arange(image.shape[0] * factor) + 0.5) / factor - 0.5
     cols = (np.arange(image.shape[1] * factor) + 0.5) / factor - 0.5
     grid = np.meshgrid(rows, cols, indexing="ij")
-    return ndimage.map_coordinates(image, grid, order=1, mode="nearest")
+    return ndimage.map_coordinates(image, grid, order=1, mode="mirror")
 
 
 def n_octaves_for(shape, upsampling=2, n_octaves=8):
