@@ -163,7 +163,7 @@ def principal_cases(rng):
         cases.append(Call("histogram of a camera keypoint", (orientation_histogram(image, row, col, sigma),)))
     two = np.zeros(36)
     two[[3, 4, 5]] = [2.0, 5.0, 1.0]
-    two[[34, 35, 0]] = [3.0, 4.5, 4.4]                       # a peak across the wrap-around
+    two[[35, 0, 1]] = [4.4, 4.5, 3.0]                        # a peak at bin 0, pulled back across 0
     cases.append(Call("two peaks, one across 0", (two,)))
     cases.append(Call("two peaks, c_max 0.95", (two,), {"c_max": 0.95}))
     cases.append(Call("random histogram", (rng.random(36),)))

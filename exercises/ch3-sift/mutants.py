@@ -10,14 +10,22 @@ the *reference* output of the stages before it (``cases.py``).
 """
 from autograder.qa.mutants import Mutant
 
+# Where no single edit can pass the visible check, and why.
+NO_VISIBLE_PASSING = {
+    "octave-from-seed": "the visible check compares the whole octave of an impulse with scipy's Gaussian filters "
+                        "to 1e-12, borders included: every edit of the blurs or the padding shows",
+    "difference-of-gaussians": "a two-line subtraction: the visible 3-image example shows every sign, order or "
+                               "axis mistake",
+}
+
 MUTANTS = [
     # A: octave_from_seed
     Mutant("octave-absolute-blur", "octave-from-seed", "_octave",
            "math.sqrt(after ** 2 - before ** 2)", "after", passes_visible=False,
            note="blurs each image by its whole sigma on top of the last: far too blurred"),
     Mutant("octave-zero-padding", "octave-from-seed", "_octave",
-           'mode="reflect"', 'mode="constant"', passes_visible=True,
-           note="zero padding darkens the border; the visible impulse sits in the middle"),
+           'mode="reflect"', 'mode="constant"', passes_visible=False,
+           note="zero padding darkens the border (the visible impulse's tails reach it)"),
     # B: difference_of_gaussians
     Mutant("dog-lower-minus-upper", "difference-of-gaussians", "difference_of_gaussians",
            "octave[1:] - octave[:-1]", "octave[:-1] - octave[1:]", passes_visible=False,
@@ -42,9 +50,11 @@ MUTANTS = [
     Mutant("refine-never-moves", "refine-extrema", "_refine",
            "keys = np.where(ok[:, None], moved, keys)", "keys = keys", passes_visible=False,
            note="never moves to the neighbouring sample: the visible peak a row away is not converged"),
-    Mutant("refine-leaves-stack-converged", "refine-extrema", "_refine",
-           "converged = inside & regular &", "converged = regular &", passes_visible=True,
-           note="a candidate pushed out of the stack still counts as converged; the visible one stays inside"),
+    Mutant("refine-moves-at-half", "refine-extrema", "_refine",
+           "np.where(off > OFFSET_MAX, 1, np.where(off < -OFFSET_MAX, -1, 0))",
+           "np.where(off > 0.5, 1, np.where(off < -0.5, -1, 0))", passes_visible=True,
+           note="moves when an offset exceeds 0.5 (Lowe's paper) instead of the stated 0.6; "
+                "the visible offsets are 0.8 and 0.2"),
     # E: keypoint_mask
     Mutant("mask-no-edge-rejection", "keypoint-mask", "_keep",
            "return contrast & not_edge", "return contrast", passes_visible=False,
