@@ -25,7 +25,7 @@ import numpy as np
 from .._validate import as_real_array, check_int, check_positive
 from ..edges import laplacian_of_gaussian
 
-# sigma* / r for a disc in 2-D (and sigma* / half-width for a bar in 1-D is 1 / sqrt(3)).
+# sigma* / r for a disc in 2-D (for a bar of half-width a in 1-D, sigma* = a).
 DISC_SCALE_RATIO = 1.0 / math.sqrt(2.0)
 
 
