@@ -24,6 +24,10 @@ parts:
           - file: book/ch3/second-derivatives
           - file: book/ch3/noise-and-gaussian-derivatives
           - file: book/ch3/canny
+          - file: book/ch3/blobs-and-scale-space
+            sections:
+              - file: book/ch3/sift
+              - file: book/ch3/sift-matching
           - file: book/ch3/review
   - caption: Appendices
     chapters:

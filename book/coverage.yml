@@ -7,8 +7,7 @@ pending:
   sections: [
     "2.4", "2.4.1", "2.4.2", "2.4.3", "2.5", "2.5.1", "2.5.2", "2.5.3", "2.6", "2.6.1", "2.6.2", "2.6.3",
     "2.7", "2.7.1", "2.8", "2.8.1", "3.12", "3.12.1", "3.12.2", "3.12.3", "3.12.4", "3.12.5", "3.12.6",
-    "3.13", "3.13.1", "3.13.2", "3.13.3", "3.13.4", "3.14", "3.14.1", "3.14.2", "3.14.3", "3.14.4", "3.14.5",
-    "3.14.6"]
+    "3.13", "3.13.1", "3.13.2", "3.13.3", "3.13.4"]
   equations: [
     "2.10", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16", "2.17", "3.34", "3.35", "3.36", "3.37"]
 
@@ -95,13 +94,13 @@ figures:
   "3.37": {page: pending, kind: generated}
   "3.38": {page: pending, kind: generated, uncaptioned: true}
   "3.39": {page: pending, kind: generated, uncaptioned: true}
-  "3.40": {page: pending, kind: generated}
-  "3.41": {page: pending, kind: generated}
-  "3.42": {page: pending, kind: generated}
-  "3.43": {page: pending, kind: generated}
-  "3.44": {page: pending, kind: generated}
-  "3.45": {page: pending, kind: generated}
-  "3.46": {page: pending, kind: generated}
-  "3.47": {page: pending, kind: generated}
-  "3.48": {page: pending, kind: generated}
-  "3.49": {page: pending, kind: generated, uncaptioned: true, note: "the notes' panorama figure after 3.48: SIFT matches between two views, then the warped and blended panorama"}
+  "3.40": {page: book/ch3/blobs-and-scale-space, kind: generated}
+  "3.41": {page: book/ch3/blobs-and-scale-space, kind: generated}
+  "3.42": {page: book/ch3/sift, kind: generated}
+  "3.43": {page: book/ch3/sift, kind: generated}
+  "3.44": {page: book/ch3/sift, kind: generated}
+  "3.45": {page: book/ch3/sift, kind: generated}
+  "3.46": {page: book/ch3/sift, kind: generated}
+  "3.47": {page: book/ch3/sift, kind: generated}
+  "3.48": {page: book/ch3/sift-matching, kind: generated}
+  "3.49": {page: book/ch3/sift-matching, kind: generated, uncaptioned: true, note: "the notes' panorama figure after 3.48: SIFT matches between two views, then the warped and blended panorama"}
