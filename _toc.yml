@@ -34,6 +34,10 @@ parts:
           - file: book/ch3/canny
           - file: book/ch3/corners
           - file: book/ch3/hough
+          - file: book/ch3/blobs-and-scale-space
+            sections:
+              - file: book/ch3/sift
+              - file: book/ch3/sift-matching
           - file: book/ch3/review
   - caption: Appendices
     chapters:
