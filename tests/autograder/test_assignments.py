@@ -21,6 +21,9 @@ from .snapshot import assert_matches, verdicts
 
 pytestmark = pytest.mark.xdist_group("assignments")
 ASSIGNMENTS = assignments()
+# One xdist group per assignment (the closest mark wins over the module's): the grading of a
+# dozen assignments is spread over the workers instead of queueing on one.
+BY_ASSIGNMENT = [pytest.param(a, marks=pytest.mark.xdist_group(f"assignment-{a}")) for a in ASSIGNMENTS]
 
 
 def notebooks(course, assignment):
@@ -67,7 +70,7 @@ def graded(released_course):
     return grade
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_reference_scores_full_marks(graded, assignment):
     course, _ = graded(assignment)
     for name in notebooks(course, assignment):
@@ -78,7 +81,7 @@ def test_reference_scores_full_marks(graded, assignment):
         assert data["reasons"] == []
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_release_scores_zero_without_errors(graded, assignment):
     course, _ = graded(assignment)
     for name in notebooks(course, assignment):
@@ -87,7 +90,7 @@ def test_release_scores_zero_without_errors(graded, assignment):
         assert data["reasons"] == []
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_every_mutant_is_caught(graded, assignment):
     course, plan = graded(assignment)
     assert plan, f"{assignment} has no mutants"
@@ -100,7 +103,7 @@ def test_every_mutant_is_caught(graded, assignment):
         assert all(tests[t]["visible_check_passed"] == mutant.passes_visible for t in mine), mutant_name
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_each_exercise_has_a_mutant_passing_the_visible_check(assignment):
     excused = no_visible_passing(assignment)
     mutants = catalogue(assignment)
@@ -114,7 +117,7 @@ def test_each_exercise_has_a_mutant_passing_the_visible_check(assignment):
             assert any(m.passes_visible for m in mine) or spec.solution_id in excused, spec.solution_id
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_every_mutant_is_one_edit_inside_its_function(assignment):
     cells = {}
     for md in sorted((EXERCISES / assignment).glob("*.md")):
@@ -157,7 +160,7 @@ def test_a_mutant_edits_only_the_body_of_its_function():
         Mutant("missing", "equalize-histogram", "no_such_function", "x", "y", passes_visible=False).apply(source)
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+@pytest.mark.parametrize("assignment", BY_ASSIGNMENT)
 def test_reference_release_and_mutant_verdicts_match_the_snapshot(graded, assignment):
     course, _ = graded(assignment)
     students = [p.parent.name for p in course.root.glob(f"submitted/*/{assignment}")
