@@ -51,8 +51,9 @@ def _drum_positions(lines, samples, scene_shape, helical):
     col_pitch = scene_shape[1] / samples
     # The element reads the centre of each cell; a lead screw that turns with the drum
     # also moves it down by the fraction of a line already turned (the helical raster).
-    rows = (turn + 0.5 + (step / samples if helical else 0.0)) * row_pitch - 0.5
-    cols = (step + 0.5) * col_pitch - 0.5
+    # Cell k spans [k, k + 1) pitches; its centre is (2k + 1) / 2 pitches, in sample-centre units - 1/2.
+    rows = ((2 * turn + 1) / 2 + (step / samples if helical else 0.0)) * row_pitch - 0.5
+    cols = (2 * step + 1) / 2 * col_pitch - 0.5
     return np.broadcast_to(rows, (lines, samples)), np.broadcast_to(cols, (lines, samples))
 
 
@@ -771,8 +772,8 @@ def _box_weights(length):
         return np.ones(1)
     half = length / 2.0
     radius = int(np.ceil(half - 0.5))
-    offsets = np.arange(-radius, radius + 1, dtype=np.float64)
-    overlap = np.clip(np.minimum(offsets + 0.5, half) - np.maximum(offsets - 0.5, -half), 0.0, None)
+    edges = np.arange(-radius, radius + 2, dtype=np.float64) - 0.5   # pixel k spans edges[k], edges[k + 1]
+    overlap = np.clip(np.minimum(edges[1:], half) - np.maximum(edges[:-1], -half), 0.0, None)
     return overlap / length
 
 
