@@ -8,6 +8,9 @@ parts:
           - file: book/ch2/lighting
           - file: book/ch2/pinhole-camera
           - file: book/ch2/lenses
+          - file: book/ch2/acquisition
+          - file: book/ch2/digital-camera
+          - file: book/ch2/sampling-aliasing
           - file: book/ch2/review
       - file: book/ch3/index
         sections:

@@ -5,7 +5,6 @@
 # Numbered headings (of the notes' table of contents) and equation tags not in the book yet.
 pending:
   sections: [
-    "2.4", "2.4.1", "2.4.2", "2.4.3", "2.5", "2.5.1", "2.5.2", "2.5.3", "2.6", "2.6.1", "2.6.2", "2.6.3",
     "2.7", "2.7.1", "2.8", "2.8.1", "3.12", "3.12.1", "3.12.2", "3.12.3", "3.12.4", "3.12.5", "3.12.6",
     "3.13", "3.13.1", "3.13.2", "3.13.3", "3.13.4", "3.14", "3.14.1", "3.14.2", "3.14.3", "3.14.4", "3.14.5",
     "3.14.6"]
@@ -43,16 +42,16 @@ figures:
   "2.11": {page: book/ch2/lenses, kind: replacement, uncaptioned: true, note: "compound lenses and nodal points, described in words in 2.3.4; the notes number the figure but give it no caption"}
   "2.12": {page: book/ch2/lenses, kind: generated}
   "2.13": {page: book/ch2/lenses, kind: generated}
-  "2.14": {page: pending, kind: generated}
-  "2.15": {page: pending, kind: generated}
-  "2.16": {page: pending, kind: generated}
-  "2.17": {page: pending, kind: generated}
-  "2.18": {page: pending, kind: generated}
-  "2.19": {page: pending, kind: generated}
-  "2.20": {page: pending, kind: generated}
-  "2.21": {page: pending, kind: generated}
-  "2.22": {page: pending, kind: generated}
-  "2.23": {page: pending, kind: generated}
+  "2.14": {page: book/ch2/acquisition, kind: generated}
+  "2.15": {page: book/ch2/acquisition, kind: generated}
+  "2.16": {page: book/ch2/acquisition, kind: generated}
+  "2.17": {page: book/ch2/acquisition, kind: generated}
+  "2.18": {page: book/ch2/digital-camera, kind: generated}
+  "2.19": {page: book/ch2/digital-camera, kind: generated}
+  "2.20": {page: book/ch2/sampling-aliasing, kind: generated}
+  "2.21": {page: book/ch2/sampling-aliasing, kind: generated}
+  "2.22": {page: book/ch2/sampling-aliasing, kind: generated}
+  "2.23": {page: book/ch2/sampling-aliasing, kind: generated}
   "2.24": {page: pending, kind: generated}
   "2.25": {page: pending, kind: generated}
   "2.26": {page: pending, kind: generated}
