@@ -10,7 +10,8 @@ import math
 import numpy as np
 
 from autograder.authoring.cases import Call
-from solutions.sampling import alias_frequency
+from solutions.filtering import gaussian_blur
+from solutions.sampling import aliased_energy, alias_frequency
 from solutions.sensor import expected_electrons, rolling_shutter_skew, sensor_snr
 
 # --- acquisition.ipynb ------------------------------------------------------------------
@@ -172,3 +173,14 @@ def aliasing_answers():
     return {"wheel_alias_hz": alias_frequency(ALIAS["wheel_hz"], ALIAS["frame_rate"]),
             "moire_period_px": 1.0 / alias,
             "largest_factor": math.floor(1.0 / (2 * ALIAS["detail"]))}
+
+
+MOIRE = {"rows": 20, "cols": 250, "frequency": 0.36, "amplitude": 0.3, "factor": 2, "sigma": 0.8}
+
+
+def moire_energy_answers():
+    x = np.arange(MOIRE["cols"])
+    grating = np.tile(0.5 + MOIRE["amplitude"] * np.cos(2 * np.pi * MOIRE["frequency"] * x), (MOIRE["rows"], 1))
+    filtered = gaussian_blur(grating, MOIRE["sigma"], mode="wrap")
+    return {"aliased_unfiltered": aliased_energy(grating, MOIRE["factor"]),
+            "aliased_filtered": aliased_energy(filtered, MOIRE["factor"])}

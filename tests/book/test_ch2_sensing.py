@@ -178,7 +178,7 @@ def test_graded_instances_differ_from_the_ones_shown():
         sys.path.remove(str(EXERCISES))
     shown = "\n".join(PAGES.values()) + (CH2 / "review.md").read_text()
     answers = {**cases.acquisition_answers(), **cases.camera_answers(), **cases.shutter_answers(),
-               **cases.quantiser_answers(), **cases.aliasing_answers()}
+               **cases.quantiser_answers(), **cases.aliasing_answers(), **cases.moire_energy_answers()}
     for name, value in answers.items():
         for text in {f"{value:g}", f"{value:.2f}", f"{value:.3f}", f"{value:.4f}"}:
             if len(text.strip("0.")) >= 3:          # skip numbers too short to be an instance (e.g. "2")
