@@ -15,8 +15,9 @@ _ANY_NDIM = tuple(range(1, 33))
 
 
 def _as_pair(image_true, image_test):
-    image_true = as_real_array(image_true, "image_true", _ANY_NDIM, kinds="biuf", finite=True)
-    image_test = as_real_array(image_test, "image_test", _ANY_NDIM, kinds="biuf", finite=True)
+    # NaN and infinity are refused after the fact (_checked_mse): a separate scan would cost a pass.
+    image_true = as_real_array(image_true, "image_true", _ANY_NDIM, kinds="biuf")
+    image_test = as_real_array(image_test, "image_test", _ANY_NDIM, kinds="biuf")
     if image_true.shape != image_test.shape:
         raise ValueError(f"image_test must have the shape of image_true {image_true.shape}, "
                          f"got {image_test.shape}")
@@ -27,6 +28,16 @@ def _mse(image_true, image_test):
     """Mean of the squared differences, computed in float64 (exact differences for any integer dtype)."""
     difference = np.subtract(image_true, image_test, dtype=np.float64).ravel()
     return float(np.dot(difference, difference) / difference.size)
+
+
+def _checked_mse(image_true, image_test):
+    """:func:`_mse`, refusing NaN or infinity in either image (only then are they looked for)."""
+    error = _mse(image_true, image_test)
+    if not np.isfinite(error):
+        for name, image in (("image_true", image_true), ("image_test", image_test)):
+            if image.dtype.kind == "f" and not np.isfinite(image).all():
+                raise ValueError(f"{name} must not contain NaN or infinity")
+    return error
 
 
 def mse(image_true, image_test):
@@ -59,7 +70,7 @@ def mse(image_true, image_test):
     >>> mse(np.array([[0, 10]], dtype=np.uint8), np.array([[3, 6]], dtype=np.uint8))
     12.5
     """
-    return _mse(*_as_pair(image_true, image_test))
+    return _checked_mse(*_as_pair(image_true, image_test))
 
 
 def rmse(image_true, image_test):
@@ -87,7 +98,7 @@ def rmse(image_true, image_test):
     >>> round(rmse([[0.0, 0.0]], [[3.0, 4.0]]), 4)     # sqrt(12.5)
     3.5355
     """
-    return float(np.sqrt(_mse(*_as_pair(image_true, image_test))))
+    return float(np.sqrt(_checked_mse(*_as_pair(image_true, image_test))))
 
 
 def _default_data_range(image_true):
@@ -101,6 +112,8 @@ def _default_data_range(image_true):
     else:
         low, high = -1, 1
     true_min, true_max = image_true.min(), image_true.max()
+    if not (np.isfinite(true_min) and np.isfinite(true_max)):
+        raise ValueError("image_true must not contain NaN or infinity")
     if true_max > high or true_min < low:
         raise ValueError(f"image_true has values in [{true_min:g}, {true_max:g}], outside the range "
                          f"[{low}, {high}] expected for its dtype {image_true.dtype}; give data_range")
@@ -108,7 +121,7 @@ def _default_data_range(image_true):
 
 
 def _psnr(image_true, image_test, data_range):
-    error = _mse(image_true, image_test)
+    error = _checked_mse(image_true, image_test)
     if error == 0:
         return float("inf")
     return float(10.0 * np.log10(data_range ** 2 / error))
