@@ -8,6 +8,8 @@ parts:
           - file: book/ch2/lighting
           - file: book/ch2/pinhole-camera
           - file: book/ch2/lenses
+          - file: book/ch2/colour
+          - file: book/ch2/compression
           - file: book/ch2/review
       - file: book/ch3/index
         sections:

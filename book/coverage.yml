@@ -6,11 +6,11 @@
 pending:
   sections: [
     "2.4", "2.4.1", "2.4.2", "2.4.3", "2.5", "2.5.1", "2.5.2", "2.5.3", "2.6", "2.6.1", "2.6.2", "2.6.3",
-    "2.7", "2.7.1", "2.8", "2.8.1", "3.12", "3.12.1", "3.12.2", "3.12.3", "3.12.4", "3.12.5", "3.12.6",
+    "3.12", "3.12.1", "3.12.2", "3.12.3", "3.12.4", "3.12.5", "3.12.6",
     "3.13", "3.13.1", "3.13.2", "3.13.3", "3.13.4", "3.14", "3.14.1", "3.14.2", "3.14.3", "3.14.4", "3.14.5",
     "3.14.6"]
   equations: [
-    "2.10", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16", "2.17", "3.34", "3.35", "3.36", "3.37"]
+    "3.34", "3.35", "3.36", "3.37"]
 
 # Every figure number of the notes and where the book shows it:
 #   page: the page whose figure carries the caption "Figure N: ..." (`pending` until its chapter lands);
@@ -53,9 +53,9 @@ figures:
   "2.21": {page: pending, kind: generated}
   "2.22": {page: pending, kind: generated}
   "2.23": {page: pending, kind: generated}
-  "2.24": {page: pending, kind: generated}
-  "2.25": {page: pending, kind: generated}
-  "2.26": {page: pending, kind: generated}
+  "2.24": {page: book/ch2/colour, kind: generated}
+  "2.25": {page: book/ch2/colour, kind: generated}
+  "2.26": {page: book/ch2/colour, kind: generated}
   "3.1": {page: book/ch3/representing-images, kind: generated}
   "3.2": {page: book/ch3/representing-images, kind: generated}
   "3.3": {page: book/ch3/point-operations, kind: generated}
