@@ -13,7 +13,7 @@ import pytest
 from skimage import color, data, metrics
 
 from autograder.paths import REPO
-from solutions.color import cmy_to_cmyk, rgb_to_cmy, rgb_to_hsi, rgb_to_xyz, trichromatic_coefficients
+from solutions.color import cmy_to_cmyk, hsi_to_rgb, rgb_to_cmy, rgb_to_hsi, rgb_to_xyz, trichromatic_coefficients
 from solutions.compression import jpeg_round_trip, quality_table, subsample_420
 from solutions.metrics import mse, psnr, rmse
 
@@ -92,6 +92,13 @@ def test_numbers_of_the_colour_page():
     # Only the primaries reach full saturation at intensity 1/3.
     assert rgb_to_hsi([1.0, 0.0, 0.0]).tolist() == pytest.approx([0.0, 1.0, 1 / 3])
     assert rgb_to_hsi([0.5, 0.5, 0.0])[1] == pytest.approx(1.0) and rgb_to_hsi([0.5, 0.5, 0.0])[2] == pytest.approx(1 / 3)
+    assert "yellow on\nthe rim is (0.5, 0.5, 0)" in text and "would need R = 1.5" in text
+    assert hsi_to_rgb([[60.0, 1.0, 1 / 3]]) == pytest.approx(np.array([[0.5, 0.5, 0.0]]))
+    assert hsi_to_rgb([[0.0, 1.0, 0.5]])[0, 0] == pytest.approx(1.5)
+    # The whole disc of Figure 2.26 lies in the cube at I = 1/3.
+    hues, sats = np.meshgrid(np.linspace(0, 359, 200), np.linspace(0, 1, 50))
+    disc = hsi_to_rgb(np.stack([hues, sats, np.full_like(hues, 1 / 3)], axis=-1))
+    assert disc.min() > -1e-9 and disc.max() < 1 + 1e-9
 
 
 def test_hsv_claims_of_the_colour_page():
@@ -128,6 +135,7 @@ def test_file_size_claims(astronaut_files):
     assert "at quality 75 needs only a few\npercent of it" in text
     assert jpegs[75].size / photo.nbytes < 0.1
     assert "more than doubles" in text and jpegs[100].size > 2 * jpegs[90].size
+    assert "quality 100 stays well under the PNG" in text and jpegs[100].size < 0.6 * png.size
     assert "Even at quality 100 the PSNR stays finite" in text
     back = cv2.cvtColor(cv2.imdecode(jpegs[100], cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
     assert math.isfinite(psnr(photo, back)) and psnr(photo, back) > 40
