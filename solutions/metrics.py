@@ -26,8 +26,10 @@ def _as_pair(image_true, image_test):
 
 def _mse(image_true, image_test):
     """Mean of the squared differences, computed in float64 (exact differences for any integer dtype)."""
-    difference = np.subtract(image_true, image_test, dtype=np.float64).ravel()
-    return float(np.dot(difference, difference) / difference.size)
+    # Squared in place and summed pairwise: no BLAS call, whose threads stall on a busy machine.
+    difference = np.subtract(image_true, image_test, dtype=np.float64)
+    np.square(difference, out=difference)
+    return float(difference.sum() / difference.size)
 
 
 def _checked_mse(image_true, image_test):
