@@ -9,8 +9,9 @@ import numpy as np
 
 from autograder.authoring.cases import Call
 from solutions.color import hsi_to_rgb, mix_additive, mix_subtractive, trichromatic_coefficients
-from solutions.compression import (dct2, energy_compaction, quality_table, quantize_coefficients,
-                                   subsample_420)
+from solutions._rounding import round_half_up
+from solutions.compression import (dct2, dequantize_coefficients, energy_compaction, idct2, quality_table,
+                                   quantize_coefficients, subsample_420)
 from solutions.metrics import mse, psnr, rmse
 
 
@@ -110,11 +111,13 @@ BLOCK_QUALITY = 60
 
 def jpeg_answers():
     coefficients = dct2(BLOCK - 128)
-    levels = quantize_coefficients(coefficients, quality_table(BLOCK_QUALITY))
+    table = quality_table(BLOCK_QUALITY)
+    levels = quantize_coefficients(coefficients, table)
+    decoded = np.clip(round_half_up(idct2(dequantize_coefficients(levels, table)) + 128), 0, 255)
     chroma = subsample_420(np.zeros((IMAGE_ROWS, IMAGE_COLS))).size
     return {"samples_444": 3 * IMAGE_ROWS * IMAGE_COLS, "samples_420": IMAGE_ROWS * IMAGE_COLS + 2 * chroma,
             "dc": float(coefficients[0, 0]), "energy_first_3": energy_compaction(coefficients, 3),
-            "nonzero_levels": int(np.count_nonzero(levels))}
+            "nonzero_levels": int(np.count_nonzero(levels)), "decoded_corner": int(decoded[0, 0])}
 
 
 # --- quality.ipynb -------------------------------------------------------------------------
