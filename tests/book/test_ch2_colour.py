@@ -111,6 +111,13 @@ def test_hsv_claims_of_the_colour_page():
     assert gap.max() < 5
 
 
+def test_astronaut_saturation_as_stated():
+    assert "about 0.7, against under 0.3 for\nthe beige backdrop and the face" in source(COLOUR)
+    saturation = color.rgb2hsv(data.astronaut())[..., 1]
+    assert saturation[350:450, 50:150].mean() == pytest.approx(0.7, abs=0.05)       # the suit
+    assert saturation[20:80, 120:220].mean() < 0.3 and saturation[100:160, 170:230].mean() < 0.3
+
+
 def test_skimage_rgb2xyz_undoes_the_gamma():
     assert "first undoes the sRGB gamma curve" in source(COLOUR)
     mid = np.array([[[0.5, 0.5, 0.5]]])
