@@ -230,3 +230,40 @@ def check_levels_fit(levels, dtype):
     in an ``int8`` image would turn level 255 into -1.
     """
     check_fits_dtype(dtype, 0, levels - 1, "levels", shown=f"{levels} (top level {levels - 1})")
+
+
+# --- colour channels, blocks and image pairs (chapter 2, sections 2.7-2.8) ---------------
+
+
+def as_channels(value, name, channels=3):
+    """Return ``value`` as a finite real ndarray with ``channels`` values on its last axis.
+
+    Any number of leading axes is allowed (one pixel, a list of pixels, an
+    image); integer or floating dtypes only, nothing cast.
+    """
+    array = as_real_array(value, name, tuple(range(1, 33)), kinds="iuf", finite=True)
+    if array.shape[-1] != channels:
+        raise ValueError(f"{name} must have {channels} channels along its last axis, "
+                         f"got an array of shape {array.shape}")
+    return array
+
+
+def as_square_blocks(value, name):
+    """Return ``value`` as a finite real ndarray of square blocks on its last two axes, ``(..., n, n)``."""
+    array = as_real_array(value, name, tuple(range(2, 33)), kinds="iuf", finite=True)
+    if array.shape[-1] != array.shape[-2]:
+        raise ValueError(f"{name} must be square blocks (..., n, n), got an array of shape {array.shape}")
+    return array
+
+
+def as_same_shape(first, second, names):
+    """Return two non-empty real arrays (bool, int or float) of one shape, named ``names``.
+
+    NaN is not looked for here: a caller that reduces the two arrays can
+    detect it in the result, at no extra pass.
+    """
+    first = as_real_array(first, names[0], tuple(range(1, 33)), kinds="biuf")
+    second = as_real_array(second, names[1], tuple(range(1, 33)), kinds="biuf")
+    if first.shape != second.shape:
+        raise ValueError(f"{names[1]} must have the shape of {names[0]} {first.shape}, got {second.shape}")
+    return first, second

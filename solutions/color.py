@@ -10,10 +10,7 @@ green.
 """
 import numpy as np
 
-from ._validate import as_real_array, check_within
-
-_ANY_NDIM = tuple(range(1, 33))
-
+from ._validate import as_channels, as_real_array, check_within
 
 # --- input handling ---------------------------------------------------------------
 
@@ -22,18 +19,16 @@ def _result_dtype(array):
     return array.dtype if array.dtype.kind == "f" else np.dtype(np.float64)
 
 
-def _as_fractions(array):
+def _to_fractions(array):
     """Float64 fractions in [0, 1]: an integer array divided by its dtype's maximum."""
     if array.dtype.kind in "iu":
         return array.astype(np.float64) / np.iinfo(array.dtype).max
     return array.astype(np.float64)
 
 
-def _as_triples(value, name):
+def _fractions_in(value, name):
     """A finite real ``(..., 3)`` array, values in [0, 1] (for integers: 0 .. dtype max)."""
-    array = as_real_array(value, name, _ANY_NDIM, kinds="iuf", finite=True)
-    if array.shape[-1] != 3:
-        raise ValueError(f"{name} must have 3 channels along its last axis, got an array of shape {array.shape}")
+    array = as_channels(value, name)
     if array.dtype.kind == "f":
         check_within(array, 0.0, 1.0, name)
     elif array.dtype.kind == "i":
@@ -81,8 +76,8 @@ def mix_additive(lights):
     lights = as_real_array(lights, "lights", (2,), kinds="iuf", finite=True)
     if lights.shape[1] != 3:
         raise ValueError(f"lights must have shape (K, 3), got {lights.shape}")
-    lights = _as_triples(lights, "lights")
-    return _mix_additive(_as_fractions(lights)).astype(_result_dtype(lights))
+    lights = _fractions_in(lights, "lights")
+    return _mix_additive(_to_fractions(lights)).astype(_result_dtype(lights))
 
 
 def _mix_subtractive(inks):
@@ -124,8 +119,8 @@ def mix_subtractive(inks):
     inks = as_real_array(inks, "inks", (2,), kinds="iuf", finite=True)
     if inks.shape[1] != 3:
         raise ValueError(f"inks must have shape (K, 3), got {inks.shape}")
-    inks = _as_triples(inks, "inks")
-    return _mix_subtractive(_as_fractions(inks)).astype(_result_dtype(inks))
+    inks = _fractions_in(inks, "inks")
+    return _mix_subtractive(_to_fractions(inks)).astype(_result_dtype(inks))
 
 
 # --- RGB, CMY, CMYK (2.10) ------------------------------------------------------------
@@ -158,8 +153,8 @@ def rgb_to_cmy(rgb):
     >>> rgb_to_cmy([1.0, 0.25, 0.0]).tolist()
     [0.0, 0.75, 1.0]
     """
-    rgb = _as_triples(rgb, "rgb")
-    return (1.0 - _as_fractions(rgb)).astype(_result_dtype(rgb))
+    rgb = _fractions_in(rgb, "rgb")
+    return (1.0 - _to_fractions(rgb)).astype(_result_dtype(rgb))
 
 
 def cmy_to_rgb(cmy):
@@ -180,8 +175,8 @@ def cmy_to_rgb(cmy):
     >>> cmy_to_rgb([0.0, 0.75, 1.0]).tolist()
     [1.0, 0.25, 0.0]
     """
-    cmy = _as_triples(cmy, "cmy")
-    return (1.0 - _as_fractions(cmy)).astype(_result_dtype(cmy))
+    cmy = _fractions_in(cmy, "cmy")
+    return (1.0 - _to_fractions(cmy)).astype(_result_dtype(cmy))
 
 
 def _cmy_to_cmyk(cmy):
@@ -226,8 +221,8 @@ def cmy_to_cmyk(cmy):
     >>> cmy_to_cmyk([0.5, 0.75, 0.5]).tolist()
     [0.0, 0.5, 0.0, 0.5]
     """
-    cmy = _as_triples(cmy, "cmy")
-    return _cmy_to_cmyk(_as_fractions(cmy)).astype(_result_dtype(cmy))
+    cmy = _fractions_in(cmy, "cmy")
+    return _cmy_to_cmyk(_to_fractions(cmy)).astype(_result_dtype(cmy))
 
 
 def cmyk_to_cmy(cmyk):
@@ -247,11 +242,9 @@ def cmyk_to_cmy(cmyk):
     >>> cmyk_to_cmy([0.0, 0.5, 0.0, 0.5]).tolist()
     [0.5, 0.75, 0.5]
     """
-    cmyk = as_real_array(cmyk, "cmyk", _ANY_NDIM, kinds="iuf", finite=True)
-    if cmyk.shape[-1] != 4:
-        raise ValueError(f"cmyk must have 4 channels along its last axis, got an array of shape {cmyk.shape}")
+    cmyk = as_channels(cmyk, "cmyk", channels=4)
     check_within(cmyk, 0.0, 1.0 if cmyk.dtype.kind == "f" else np.iinfo(cmyk.dtype).max, "cmyk")
-    values = _as_fractions(cmyk)
+    values = _to_fractions(cmyk)
     k = values[..., 3:]
     return (values[..., :3] * (1.0 - k) + k).astype(_result_dtype(cmyk))
 
@@ -311,8 +304,8 @@ def rgb_to_hsi(rgb):
     >>> rgb_to_hsi([[0.0, 1.0, 1.0], [0.5, 0.5, 0.5]]).round(6).tolist()
     [[180.0, 1.0, 0.666667], [0.0, 0.0, 0.5]]
     """
-    rgb = _as_triples(rgb, "rgb")
-    return _rgb_to_hsi(_as_fractions(rgb)).astype(_result_dtype(rgb))
+    rgb = _fractions_in(rgb, "rgb")
+    return _rgb_to_hsi(_to_fractions(rgb)).astype(_result_dtype(rgb))
 
 
 def _hsi_sector(hue, saturation, intensity):
@@ -358,9 +351,7 @@ def hsi_to_rgb(hsi):
     >>> hsi_to_rgb([[120.0, 1.0, 1 / 3]]).round(12).tolist()
     [[0.0, 1.0, 0.0]]
     """
-    hsi = as_real_array(hsi, "hsi", _ANY_NDIM, kinds="iuf", finite=True)
-    if hsi.shape[-1] != 3:
-        raise ValueError(f"hsi must have 3 channels (H, S, I) along its last axis, got an array of shape {hsi.shape}")
+    hsi = as_channels(hsi, "hsi")
     for index, name in ((1, "saturation"), (2, "intensity")):
         channel = hsi[..., index]
         if channel.min() < 0 or channel.max() > 1:
@@ -410,10 +401,7 @@ def trichromatic_coefficients(tristimulus):
     >>> trichromatic_coefficients([2.0, 1.0, 1.0]).tolist()
     [0.5, 0.25, 0.25]
     """
-    values = as_real_array(tristimulus, "tristimulus", _ANY_NDIM, kinds="iuf", finite=True)
-    if values.shape[-1] != 3:
-        raise ValueError(f"tristimulus must have 3 values (X, Y, Z) along its last axis, "
-                         f"got an array of shape {values.shape}")
+    values = as_channels(tristimulus, "tristimulus")
     if values.min() < 0:
         raise ValueError(f"tristimulus values must not be negative, got {values.min():g}")
     return _trichromatic(values.astype(np.float64)).astype(_result_dtype(values))
@@ -455,6 +443,6 @@ def rgb_to_xyz(rgb):
     >>> rgb_to_xyz([1.0, 1.0, 1.0]).round(4).tolist()
     [0.9505, 1.0, 1.0888]
     """
-    rgb = _as_triples(rgb, "rgb")
-    linear = _srgb_to_linear(_as_fractions(rgb))
+    rgb = _fractions_in(rgb, "rgb")
+    linear = _srgb_to_linear(_to_fractions(rgb))
     return (linear @ SRGB_TO_XYZ.T).astype(_result_dtype(rgb))

@@ -9,7 +9,7 @@ everywhere in the book (libjpeg rounds ties away from zero; a tie is an exact
 import numpy as np
 
 from ._rounding import round_half_up
-from ._validate import as_real_array, check_int
+from ._validate import as_channels, as_real_array, as_square_blocks, check_bool, check_int
 
 # JPEG (JFIF) full-range YCbCr: ITU-R BT.601 luma weights, chroma offset 128.
 RGB_TO_YCBCR = np.array([[0.299, 0.587, 0.114],
@@ -40,13 +40,6 @@ CHROMINANCE_TABLE = np.array([
 
 def _result_dtype(array):
     return array.dtype if array.dtype.kind == "f" else np.dtype(np.float64)
-
-
-def _as_colour(image, name):
-    array = as_real_array(image, name, (1, 2, 3), kinds="iuf", finite=True)
-    if array.shape[-1] != 3:
-        raise ValueError(f"{name} must have 3 channels along its last axis, got an array of shape {array.shape}")
-    return array
 
 
 # --- colour space (step 1) -------------------------------------------------------------
@@ -89,7 +82,7 @@ def rgb_to_ycbcr(rgb):
     >>> rgb_to_ycbcr([255, 255, 255]).round(6).tolist()
     [255.0, 128.0, 128.0]
     """
-    rgb = _as_colour(rgb, "rgb")
+    rgb = as_channels(rgb, "rgb")
     values = rgb.astype(np.float64) @ RGB_TO_YCBCR.T + YCBCR_OFFSET
     return values.astype(_result_dtype(rgb))
 
@@ -113,7 +106,7 @@ def ycbcr_to_rgb(ycbcr):
     >>> (ycbcr_to_rgb(rgb_to_ycbcr([255, 0, 0])).round(9) + 0.0).tolist()
     [255.0, 0.0, 0.0]
     """
-    ycbcr = _as_colour(ycbcr, "ycbcr")
+    ycbcr = as_channels(ycbcr, "ycbcr")
     values = (ycbcr.astype(np.float64) - YCBCR_OFFSET) @ np.linalg.inv(RGB_TO_YCBCR).T
     return values.astype(_result_dtype(ycbcr))
 
@@ -229,13 +222,6 @@ def _dct2(blocks):
     return matrix @ blocks @ matrix.T
 
 
-def _as_blocks(blocks, name):
-    blocks = as_real_array(blocks, name, tuple(range(2, 33)), kinds="iuf", finite=True)
-    if blocks.shape[-1] != blocks.shape[-2]:
-        raise ValueError(f"{name} must be square blocks (..., n, n), got an array of shape {blocks.shape}")
-    return blocks
-
-
 def dct2(blocks):
     """The 2-D DCT of square blocks, written with the DCT matrix: ``C @ B @ C.T``.
 
@@ -271,7 +257,7 @@ def dct2(blocks):
     >>> dct2(np.full((8, 8), 10.0))[0, 0].round(9).item()    # a flat block: DC only
     80.0
     """
-    blocks = _as_blocks(blocks, "blocks")
+    blocks = as_square_blocks(blocks, "blocks")
     return _dct2(blocks.astype(np.float64)).astype(_result_dtype(blocks))
 
 
@@ -297,7 +283,7 @@ def idct2(coefficients):
     >>> bool(np.allclose(idct2(dct2(block)), block))
     True
     """
-    coefficients = _as_blocks(coefficients, "coefficients")
+    coefficients = as_square_blocks(coefficients, "coefficients")
     return _idct2(coefficients.astype(np.float64)).astype(_result_dtype(coefficients))
 
 
@@ -405,7 +391,7 @@ def energy_compaction(coefficients, count):
     >>> energy_compaction(dct2(np.full((8, 8), 3.0)), 1)
     1.0
     """
-    coefficients = _as_blocks(coefficients, "coefficients")
+    coefficients = as_square_blocks(coefficients, "coefficients")
     n = coefficients.shape[-1]
     count = check_int(count, "count", minimum=0)
     if count > n * n:
@@ -487,7 +473,7 @@ def quantize_coefficients(coefficients, table):
     >>> quantize_coefficients(np.full((8, 8), 24.0), np.full((8, 8), 16))[0, :2].tolist()
     [2, 2]
     """
-    coefficients = _as_blocks(coefficients, "coefficients")
+    coefficients = as_square_blocks(coefficients, "coefficients")
     table = np.asarray(table)
     if table.shape != coefficients.shape[-2:]:
         raise ValueError(f"table must have shape {coefficients.shape[-2:]}, got {table.shape}")
@@ -504,7 +490,7 @@ def dequantize_coefficients(levels, table):
     >>> dequantize_coefficients(np.full((8, 8), 2), np.full((8, 8), 16))[0, 0].item()
     32.0
     """
-    levels = _as_blocks(levels, "levels")
+    levels = as_square_blocks(levels, "levels")
     table = np.asarray(table)
     if table.shape != levels.shape[-2:]:
         raise ValueError(f"table must have shape {levels.shape[-2:]}, got {table.shape}")
@@ -592,6 +578,4 @@ def jpeg_round_trip(image, *, quality=75, subsampling=True):
     quality = check_int(quality, "quality", minimum=1)
     if quality > 100:
         raise ValueError(f"quality must be at most 100, got {quality}")
-    if not isinstance(subsampling, (bool, np.bool_)):
-        raise TypeError(f"subsampling must be True or False, got {subsampling!r}")
-    return _jpeg_round_trip(image, quality, bool(subsampling))
+    return _jpeg_round_trip(image, quality, check_bool(subsampling, "subsampling"))

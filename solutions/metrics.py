@@ -9,20 +9,7 @@ import warnings
 
 import numpy as np
 
-from ._validate import as_real_array, check_positive
-
-_ANY_NDIM = tuple(range(1, 33))
-
-
-def _as_pair(image_true, image_test):
-    # NaN and infinity are refused after the fact (_checked_mse): a separate scan would cost a pass.
-    image_true = as_real_array(image_true, "image_true", _ANY_NDIM, kinds="biuf")
-    image_test = as_real_array(image_test, "image_test", _ANY_NDIM, kinds="biuf")
-    if image_true.shape != image_test.shape:
-        raise ValueError(f"image_test must have the shape of image_true {image_true.shape}, "
-                         f"got {image_test.shape}")
-    return image_true, image_test
-
+from ._validate import as_same_shape, check_positive
 
 def _mse(image_true, image_test):
     """Mean of the squared differences, computed in float64 (exact differences for any integer dtype)."""
@@ -72,7 +59,7 @@ def mse(image_true, image_test):
     >>> mse(np.array([[0, 10]], dtype=np.uint8), np.array([[3, 6]], dtype=np.uint8))
     12.5
     """
-    return _checked_mse(*_as_pair(image_true, image_test))
+    return _checked_mse(*as_same_shape(image_true, image_test, ("image_true", "image_test")))
 
 
 def rmse(image_true, image_test):
@@ -100,7 +87,7 @@ def rmse(image_true, image_test):
     >>> round(rmse([[0.0, 0.0]], [[3.0, 4.0]]), 4)     # sqrt(12.5)
     3.5355
     """
-    return float(np.sqrt(_checked_mse(*_as_pair(image_true, image_test))))
+    return float(np.sqrt(_checked_mse(*as_same_shape(image_true, image_test, ("image_true", "image_test")))))
 
 
 def _default_data_range(image_true):
@@ -176,7 +163,7 @@ def psnr(image_true, image_test, *, data_range=None):
     >>> psnr(a, a)
     inf
     """
-    image_true, image_test = _as_pair(image_true, image_test)
+    image_true, image_test = as_same_shape(image_true, image_test, ("image_true", "image_test"))
     if data_range is None:
         if image_true.dtype != image_test.dtype:
             warnings.warn("image_true and image_test have different dtypes: "

@@ -21,7 +21,7 @@ MUTANTS = [
     Mutant("cmyk-no-rescale", "cmy-to-cmyk", "_cmy_to_cmyk",
            "(cmy - k) / safe", "(cmy - k)", passes_visible=False,
            note="C' = C - K without dividing by 1 - K"),
-    Mutant("cmyk-integers-unscaled", "cmy-to-cmyk", "_as_fractions",
+    Mutant("cmyk-integers-unscaled", "cmy-to-cmyk", "_to_fractions",
            "array.astype(np.float64) / np.iinfo(array.dtype).max", "array.astype(np.float64)", passes_visible=True,
            note="reads uint8 amounts as 0..255 instead of fractions: the visible amounts are floats"),
     # rgb_to_ycbcr
