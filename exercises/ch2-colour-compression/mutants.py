@@ -14,8 +14,8 @@ MUTANTS = [
            "1.0 - 3.0 * np.minimum", "1.0 - np.minimum", passes_visible=False,
            note="S = 1 - min / (R + G + B): the factor 3 dropped"),
     Mutant("hsi-float32-to-float64", "rgb-to-hsi", "rgb_to_hsi",
-           "return _rgb_to_hsi(_as_fractions(rgb)).astype(_result_dtype(rgb))",
-           "return _rgb_to_hsi(_as_fractions(rgb))", passes_visible=True,
+           "return _rgb_to_hsi(_to_fractions(rgb)).astype(_result_dtype(rgb))",
+           "return _rgb_to_hsi(_to_fractions(rgb))", passes_visible=True,
            note="a float32 image comes back as float64; the visible image is uint8"),
     # cmy_to_cmyk
     Mutant("cmyk-no-rescale", "cmy-to-cmyk", "_cmy_to_cmyk",
