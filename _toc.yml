@@ -19,6 +19,8 @@ parts:
           - file: book/ch2/acquisition
           - file: book/ch2/digital-camera
           - file: book/ch2/sampling-aliasing
+          - file: book/ch2/colour
+          - file: book/ch2/compression
           - file: book/ch2/review
       - file: book/ch3/index
         sections:

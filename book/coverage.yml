@@ -5,9 +5,9 @@
 # Numbered headings (of the notes' table of contents) and equation tags not in the book yet.
 pending:
   sections: [
-    "2.7", "2.7.1", "2.8", "2.8.1"]
+    ]
   equations: [
-    "2.10", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16", "2.17"]
+    ]
 
 # Every figure number of the notes and where the book shows it:
 #   page: the page whose figure carries the caption "Figure N: ..." (`pending` until its chapter lands);
@@ -56,9 +56,9 @@ figures:
   "2.21": {page: book/ch2/sampling-aliasing, kind: generated}
   "2.22": {page: book/ch2/sampling-aliasing, kind: generated}
   "2.23": {page: book/ch2/sampling-aliasing, kind: generated}
-  "2.24": {page: pending, kind: generated}
-  "2.25": {page: pending, kind: generated}
-  "2.26": {page: pending, kind: generated}
+  "2.24": {page: book/ch2/colour, kind: generated}
+  "2.25": {page: book/ch2/colour, kind: generated}
+  "2.26": {page: book/ch2/colour, kind: generated}
   "3.1": {page: book/ch3/representing-images, kind: generated}
   "3.2": {page: book/ch3/representing-images, kind: generated}
   "3.3": {page: book/ch3/point-operations, kind: generated}
