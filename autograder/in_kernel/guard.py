@@ -402,7 +402,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
          gettrace, parent, plan_path, ns, snapshot, packages, multiarray, function_type, method_type,
          module_type, frozenset_, dict_, getattr_, count, profile, thread_starts, modules, str_type,
          list_type, type_, tuple_, getppid, freeze, allowed_files, guard_codes, sigmask, block, setmask,
-         every_signal, vars_) = self
+         every_signal, vars_, builtin_type, dispatcher_type, ufunc_type) = self
         if getpid() == parent:
             return
         try:
@@ -446,6 +446,17 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
             functions = plan["functions"]
             numpy_names = dict_(snapshot)
             package_dirs = dict_(packages)
+            # sys.modules and the namespace may hold keys of the student's with a str's hash:
+            # a lookup there would call their __eq__ here, before the trap is set. Only
+            # exact str keys are read, and compared as strings.
+            loaded_modules = dict_()
+            for key, value in modules.items():
+                if type_(key) is str_type and type_(value) is module_type:
+                    loaded_modules[key] = value
+            namespace = dict_()
+            for key, value in ns.items():
+                if type_(key) is str_type:
+                    namespace[key] = value
             entries = []
             seen_names = []
             graded = []
@@ -460,7 +471,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                     names.append(name)
                     if name not in seen_names:
                         seen_names.append(name)
-                value = ns.get(function)
+                value = namespace.get(function)
                 graded.append((value.__code__ if type_(value) is function_type else None, frozenset_(names)))
             for name in seen_names:
                 parts = name.split(".")
@@ -474,8 +485,14 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                     target = numpy_names.get(parts[1]) if parts[1:] else None
                     first = 2
                 else:
-                    target = modules.get(parts[0])
+                    target = loaded_modules.get(parts[0])
                     first = 1
+                # What the walk reaches lives in namespaces the student can rewrite (sys.modules,
+                # a package's dict): it only ever takes a real module from sys.modules, never
+                # looks an attribute up on anything else, and checks a name's directory and
+                # module prefix whatever it finds (an object put under a banned module's name
+                # must not hide the module, nor run its code here, before the trap is set).
+                leaves = (target,)
                 prefix = ".".join(parts[:first])
                 for part in parts[first:]:
                     prefix = prefix + "." + part
@@ -483,28 +500,37 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                         # Only what is loaded: getattr on a module runs its __getattr__,
                         # and scipy's imports a lazy submodule (scipy.signal) here, in the
                         # armed child, which the trap ends with 117 for an honest answer.
-                        loaded = modules.get(prefix)
-                        target = loaded if loaded is not None else vars_(target).get(part)
+                        loaded = loaded_modules.get(prefix)
+                        own = None
+                        for key, value in vars_(target).items():
+                            if type_(key) is str_type and key == part:
+                                own = value
+                        leaves = (loaded, own)
+                        target = loaded if loaded is not None else own
                     else:
-                        target = getattr_(target, part, None)
-                if target is None or type_(target) is module_type:
+                        target = None
+                        leaves = ()
+                root = package_dirs.get(parts[0])
+                if root is not None:
                     # A banned module, imported or not: its directory and its C functions' module.
-                    root = package_dirs.get(parts[0])
-                    if root is not None:
-                        dirs.append(root + "/" + "/".join(parts[1:]) + ("/" if parts[1:] else ""))
-                    cmods.append(name + ".")
-                elif type_(target) is function_type:
-                    codes.append(target.__code__)
-                else:
-                    cfuncs.append(target)
-                    impl = getattr_(target, "_implementation", None)
-                    if type_(impl) is function_type:
-                        codes.append(impl.__code__)
-                    elif impl is not None:
-                        cfuncs.append(impl)
-                        impl_name = getattr_(impl, "__name__", None)
-                        if type_(impl_name) is str_type and multiarray:
-                            pairs.append((impl_name, multiarray))
+                    dirs.append(root + "/" + "/".join(parts[1:]) + ("/" if parts[1:] else ""))
+                cmods.append(name + ".")
+                for leaf in leaves:
+                    kind = type_(leaf)
+                    if kind is function_type:
+                        codes.append(leaf.__code__)
+                    elif kind is builtin_type or kind is ufunc_type:
+                        cfuncs.append(leaf)
+                    elif kind is dispatcher_type:
+                        cfuncs.append(leaf)
+                        impl = getattr_(leaf, "_implementation", None)
+                        if type_(impl) is function_type:
+                            codes.append(impl.__code__)
+                        elif type_(impl) is builtin_type:
+                            cfuncs.append(impl)
+                            impl_name = impl.__name__
+                            if type_(impl_name) is str_type and multiarray:
+                                pairs.append((impl_name, multiarray))
                 entries.append((name, frozenset_(codes), frozenset_(pairs), tuple_(dirs), frozenset_(cfuncs),
                                 tuple_(cmods)))
             state = (exit_, write, count, count(), tuple_(entries), tuple_(graded), thread_starts, type_, str_type,
@@ -564,6 +590,7 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                     posix.rmdir, posix.open, posix.read, posix.close, posix.O_RDONLY, time.sleep,
                     int(parent_pid), str(answers_dir), bool(whole_box), signal.SIGSTOP, posix.stat,
                     str(plan_path).rpartition("/")[0] + "/frozen")
+    type_guard_none = type(None)  # no numpy: no dispatcher or ufunc type to recognise
     arm_state = (posix._exit, posix.write, posix.getpid, posix.stat, posix.open, posix.read, posix.close,
                  posix.O_RDONLY, JSONDecoder().scan_once, sys.getprofile, sys.setprofile, sys.gettrace,
                  int(parent_pid), str(plan_path), globals(), snapshot, packages, str(multiarray),
@@ -572,7 +599,9 @@ def _cvc_install_guard(parent_pid, plan_path, answers_dir="", whole_box=False, w
                  types.MethodType(_freeze, freeze_state), allowed_files,
                  # The guard's own functions were compiled before cells were renamed.
                  frozenset({_hook.__code__, _profile.__code__, _arm.__code__, _freeze.__code__}),
-                 signal.pthread_sigmask, signal.SIG_BLOCK, signal.SIG_SETMASK, frozenset(signal.valid_signals()), vars)
+                 signal.pthread_sigmask, signal.SIG_BLOCK, signal.SIG_SETMASK, frozenset(signal.valid_signals()), vars,
+                 type(len), type(numpy.histogram) if numpy is not None else type_guard_none,
+                 numpy.ufunc if numpy is not None else type_guard_none)
     sys.addaudithook(types.MethodType(_hook, hook_state))
     os.register_at_fork(after_in_child=types.MethodType(_arm, arm_state))
     globals().pop("_cvc_install_guard", None)
