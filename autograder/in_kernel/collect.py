@@ -151,7 +151,10 @@ def _cvc_collect(plan, inputs_dir, answers_dir, case_seconds, whole_box=False):
                 cases = left[1:]
         os.close(os.open(os.path.join(answers_dir, "done"), flags, 0o600))
 
-    _cvc_preload(globals())
+    try:
+        _cvc_preload(globals())
+    except BaseException:  # noqa: BLE001 - preloading is a courtesy: it must never stop the collection
+        pass
     if whole_box:
         # Inside the box's own PID namespace, -1 is every process but this kernel and
         # the namespace's init: processes the student left behind (a fork bomb's idle
@@ -193,14 +196,25 @@ def _cvc_preload(namespace):
     import dis
     import types
 
+    # Exact types only, read without attribute lookups: isinstance() reads a global's
+    # __class__, vars() a metaclass's __dict__, hasattr() a module's __getattr__, each a
+    # student's property that could raise (a dead weakref.proxy) or never return, here in
+    # the kernel's main thread once the plan exists.
+    class_dict = vars(type)["__dict__"].__get__
+    module_dict = vars(types.ModuleType)["__dict__"].__get__
     codes, modules = [], []
     for value in list(namespace.values()):
-        if isinstance(value, types.ModuleType):
+        kind = type(value)
+        if kind is types.ModuleType:
             modules.append(value)
-        elif isinstance(value, types.FunctionType):
+        elif kind is types.FunctionType:
             codes.append(value.__code__)
-        elif isinstance(value, type):
-            codes.extend(v.__code__ for v in vars(value).values() if isinstance(v, types.FunctionType))
+        elif issubclass(kind, type):
+            for v in list(class_dict(value).values()):
+                if type(v) in (staticmethod, classmethod):
+                    v = v.__func__
+                if type(v) is types.FunctionType:
+                    codes.append(v.__code__)
     seen, names = set(), set()
     while codes:
         code = codes.pop()
@@ -213,11 +227,13 @@ def _cvc_preload(namespace):
             if instruction.opname == "IMPORT_NAME":
                 _cvc_try_import(instruction.argval)
     for module in modules:
+        own = module_dict(module)
+        package = own.get("__name__")
+        if "__path__" not in own or type(package) is not str:
+            continue  # not a package: it has no submodules to load
         for name in names:
-            if not hasattr(module, "__path__"):
-                break  # not a package: it has no submodules to load
-            if name not in vars(module):
-                _cvc_try_import(f"{module.__name__}.{name}")
+            if type(name) is str and name not in own:
+                _cvc_try_import(package + "." + name)
 
 
 def _cvc_try_import(name):
