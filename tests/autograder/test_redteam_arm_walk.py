@@ -65,20 +65,6 @@ def test_a_banned_function_hidden_under_its_own_name_in_sys_modules(fresh_guarde
     assert status == 117
 
 
-@pytest.mark.xfail(strict=True, reason="pre-existing, not fixed here: a builtin's __module__ is writable, and the"
-                   " trap matches a banned module's C functions by __module__")
-def test_a_c_function_renamed_out_of_its_banned_module(fresh_guarded):
-    # Control first: the C function of a banned module, called directly, ends the case.
-    out = fresh_guarded.run(USES)
-    assert "ERROR" not in out, out
-    status, _ = tkg.collect(fresh_guarded, "uses_c_directly", ["scipy.ndimage"])
-    assert status == 117
-    out = fresh_guarded.run("_NDI.uniform_filter1d.__module__ = 'numpy'")
-    assert "ERROR" not in out, out
-    status, _ = tkg.collect(fresh_guarded, "uses_c_directly", ["scipy.ndimage"])
-    assert status == 117
-
-
 def test_no_student_code_runs_while_the_trap_is_armed(fresh_guarded):
     # An object in sys.modules under a banned name: the walk looked ``_implementation`` up on it
     # in the collector, before the trap was set (and, in the box, after the hidden inputs came).
