@@ -2,9 +2,12 @@
 
 Conventions. Colour images are ``(M, N, 3)`` arrays (or any ``(..., 3)``
 array) with the channels on the **last** axis, in the order R, G, B (C, M, Y
-and H, S, I likewise). Values are fractions in ``[0, 1]``: an integer image is
-read as a fraction of its dtype's maximum (``uint8`` 255 -> 1.0), as
-scikit-image does, and then gives float64; a floating image keeps its dtype.
+and H, S, I likewise). Values are fractions in ``[0, 1]``: a ``uint8`` or
+``uint16`` image is read as a fraction of its dtype's maximum (``uint8`` 255
+-> 1.0), as scikit-image does, and then gives float64; a floating image keeps
+its dtype. Other integer dtypes are refused with a ``TypeError``: a list of
+Python ints becomes int64, whose "fractions of 2**63 - 1" would be all but
+zero, a silent trap.
 Hue is an angle in **degrees**, in ``[0, 360)``, measured from red towards
 green.
 """
@@ -26,13 +29,20 @@ def _to_fractions(array):
     return array.astype(np.float64)
 
 
-def _fractions_in(value, name):
-    """A finite real ``(..., 3)`` array, values in [0, 1] (for integers: 0 .. dtype max)."""
-    array = as_channels(value, name)
+def _check_image_integers(array, name):
+    """Refuse integer dtypes other than uint8 and uint16, whose fractions would be ambiguous."""
+    if array.dtype.kind in "iu" and array.dtype not in (np.uint8, np.uint16):
+        raise TypeError(f"{name} must be float fractions in [0, 1], or a uint8 or uint16 image, "
+                        f"got dtype {array.dtype} (a list of Python ints is int64: write fractions "
+                        f"such as 0.5, or make it np.uint8)")
+
+
+def _fractions_in(value, name, channels=3):
+    """A finite real ``(..., channels)`` array, values in [0, 1] (or a uint8/uint16 image)."""
+    array = as_channels(value, name, channels=channels)
+    _check_image_integers(array, name)
     if array.dtype.kind == "f":
         check_within(array, 0.0, 1.0, name)
-    elif array.dtype.kind == "i":
-        check_within(array, 0, np.iinfo(array.dtype).max, name)
     return array
 
 
@@ -52,7 +62,7 @@ def mix_additive(lights):
     Parameters
     ----------
     lights : (K, 3) array_like
-        K lights as RGB fractions in ``[0, 1]`` (integers: fractions of the
+        K lights as RGB fractions in ``[0, 1]`` (uint8 or uint16: fractions of the
         dtype's maximum).
 
     Returns
@@ -94,7 +104,7 @@ def mix_subtractive(inks):
     Parameters
     ----------
     inks : (K, 3) array_like
-        K inks as CMY amounts in ``[0, 1]`` (integers: fractions of the dtype's
+        K inks as CMY amounts in ``[0, 1]`` (uint8 or uint16: fractions of the dtype's
         maximum).
 
     Returns
@@ -132,7 +142,7 @@ def rgb_to_cmy(rgb):
     Parameters
     ----------
     rgb : (..., 3) array_like
-        RGB fractions in ``[0, 1]``; integers are fractions of the dtype's maximum.
+        RGB fractions in ``[0, 1]``; uint8 or uint16 are fractions of the dtype's maximum (other integers: TypeError).
 
     Returns
     -------
@@ -163,7 +173,7 @@ def cmy_to_rgb(cmy):
     Parameters
     ----------
     cmy : (..., 3) array_like
-        CMY amounts in ``[0, 1]``; integers are fractions of the dtype's maximum.
+        CMY amounts in ``[0, 1]``; uint8 or uint16 are fractions of the dtype's maximum (other integers: TypeError).
 
     Returns
     -------
@@ -198,7 +208,7 @@ def cmy_to_cmyk(cmy):
     Parameters
     ----------
     cmy : (..., 3) array_like
-        CMY amounts in ``[0, 1]``; integers are fractions of the dtype's maximum.
+        CMY amounts in ``[0, 1]``; uint8 or uint16 are fractions of the dtype's maximum (other integers: TypeError).
 
     Returns
     -------
@@ -242,8 +252,7 @@ def cmyk_to_cmy(cmyk):
     >>> cmyk_to_cmy([0.0, 0.5, 0.0, 0.5]).tolist()
     [0.5, 0.75, 0.5]
     """
-    cmyk = as_channels(cmyk, "cmyk", channels=4)
-    check_within(cmyk, 0.0, 1.0 if cmyk.dtype.kind == "f" else np.iinfo(cmyk.dtype).max, "cmyk")
+    cmyk = _fractions_in(cmyk, "cmyk", channels=4)
     values = _to_fractions(cmyk)
     k = values[..., 3:]
     return (values[..., :3] * (1.0 - k) + k).astype(_result_dtype(cmyk))
@@ -281,7 +290,7 @@ def rgb_to_hsi(rgb):
     Parameters
     ----------
     rgb : (..., 3) array_like
-        RGB fractions in ``[0, 1]``; integers are fractions of the dtype's maximum.
+        RGB fractions in ``[0, 1]``; uint8 or uint16 are fractions of the dtype's maximum (other integers: TypeError).
 
     Returns
     -------
@@ -427,7 +436,7 @@ def rgb_to_xyz(rgb):
     Parameters
     ----------
     rgb : (..., 3) array_like
-        sRGB fractions in ``[0, 1]``; integers are fractions of the dtype's maximum.
+        sRGB fractions in ``[0, 1]``; uint8 or uint16 are fractions of the dtype's maximum (other integers: TypeError).
 
     Returns
     -------

@@ -139,7 +139,7 @@ def test_rgb_to_xyz_matches_skimage_and_white_point():
 
 # --- dtypes and errors ---------------------------------------------------------------------
 
-@pytest.mark.parametrize("dtype, expected", [(np.uint8, np.float64), (np.uint16, np.float64), (np.int32, np.float64),
+@pytest.mark.parametrize("dtype, expected", [(np.uint8, np.float64), (np.uint16, np.float64),
                                              (np.float32, np.float32), (np.float64, np.float64)])
 def test_dtype_grid(dtype, expected):
     top = np.iinfo(dtype).max if np.dtype(dtype).kind in "iu" else 1.0
@@ -149,6 +149,20 @@ def test_dtype_grid(dtype, expected):
     assert mix_additive(rgb).dtype == expected and mix_subtractive(rgb).dtype == expected
     assert np.allclose(rgb_to_hsi(rgb)[:, 0], [0, 180], atol=1e-4)
     assert np.allclose(rgb_to_cmy(rgb), [[0, 1, 1], [1, 0, 0]])
+
+
+@pytest.mark.parametrize("dtype", [np.int8, np.int16, np.int32, np.int64, np.uint32, np.uint64])
+def test_ambiguous_integers_are_refused(dtype):
+    # A list of Python ints is int64: read as fractions of 2**63 - 1 it would be all but zero.
+    rgb = np.array([[100, 0, 0]], dtype=dtype)
+    for function in (rgb_to_cmy, rgb_to_hsi, rgb_to_xyz, cmy_to_rgb, cmy_to_cmyk, mix_additive, mix_subtractive):
+        with pytest.raises(TypeError, match=r"(rgb|cmy|lights|inks) must be .*uint8"):
+            function(rgb)
+    with pytest.raises(TypeError, match="cmyk"):
+        cmyk_to_cmy(np.array([0, 0, 0, 100], dtype=dtype))
+    with pytest.raises(TypeError, match="int64"):
+        rgb_to_hsi([[255, 0, 0]])
+    assert trichromatic_coefficients(rgb).dtype == np.float64     # tristimulus values are not fractions
 
 
 def test_errors_name_the_argument():
