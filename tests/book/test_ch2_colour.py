@@ -103,12 +103,16 @@ def test_numbers_of_the_colour_page():
 
 def test_hsv_claims_of_the_colour_page():
     text = source(COLOUR)
-    assert "a few degrees apart at most" in text and "max(R, G, B)" in text
+    assert "never more than about 1.1° apart" in text and "max(R, G, B)" in text
     rgb = np.random.default_rng(9).uniform(0, 1, (2000, 3))
+    t = np.linspace(0, 1, 2001)
+    rgb = np.concatenate([rgb, np.stack([np.ones_like(t), t, 0 * t], axis=-1)])   # the cube's edge red-yellow
     hsv = color.rgb2hsv(rgb[np.newaxis])[0]
     assert np.allclose(hsv[:, 2], rgb.max(axis=1))
-    gap = np.abs((rgb_to_hsi(rgb)[:, 0] - hsv[:, 0] * 360 + 180) % 360 - 180)
-    assert gap.max() < 5
+    hsi_hue = rgb_to_hsi(rgb)[:, 0]
+    gap = np.abs((hsi_hue - hsv[:, 0] * 360 + 180) % 360 - 180)
+    assert 1.05 < gap.max() < 1.15
+    assert np.array_equal(hsi_hue // 60, np.floor(hsv[:, 0] * 6 + 1e-9).clip(max=5))   # the same 60° sector
 
 
 def test_astronaut_saturation_as_stated():
