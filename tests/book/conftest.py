@@ -43,7 +43,8 @@ def course_of_book(book_root):
 @pytest.fixture(scope="session")
 def built_book(book_root, tmp_path_factory):
     out = tmp_path_factory.mktemp("book")
-    env = {"PATH": f"{BIN}:/usr/bin:/bin", "HOME": str(out)}
+    # The pages import `solutions` from this checkout (a worktree's, not the editable install's).
+    env = {"PATH": f"{BIN}:/usr/bin:/bin", "HOME": str(out), "PYTHONPATH": str(REPO)}
     proc = subprocess.run([str(BIN / "jupyter-book"), "build", str(book_root), "-W", "-n", "--keep-going",
                            "--path-output", str(out)], capture_output=True, text=True, env=env)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
