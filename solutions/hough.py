@@ -24,6 +24,7 @@ because cos and sin both change sign when pi is subtracted. See
 import math
 
 import numpy as np
+from scipy import ndimage
 
 from ._rounding import round_half_up
 from ._validate import as_real_array, check_choice, check_finite_number, check_int
@@ -310,7 +311,10 @@ def _wrapped_window(accumulator, row, col, min_distance, min_angle):
 
 def _line_peaks(accumulator, min_distance, min_angle, threshold, num_peaks):
     """Private kernel of :func:`hough_line_peaks`: indices of the kept cells, strongest first."""
-    rows, cols = np.nonzero(accumulator > threshold)
+    # a candidate is the largest of its own window (no wrap), as skimage's first step
+    window = (2 * min_distance + 1, 2 * min_angle + 1)
+    local = accumulator == ndimage.maximum_filter(accumulator, size=window, mode="constant", cval=0)
+    rows, cols = np.nonzero((accumulator > threshold) & local)
     values = accumulator[rows, cols]
     order = np.argsort(-values.astype(np.float64), kind="stable")
     suppressed = np.zeros(accumulator.shape, dtype=bool)
@@ -330,12 +334,18 @@ def hough_line_peaks(accumulator, angles, distances, *, min_distance=9, min_angl
                      num_peaks=None):
     """The strongest lines of a Hough accumulator, by non-maximum suppression.
 
-    Cells with more than ``threshold`` votes are visited from the most votes
-    down (ties in raster order); each one kept suppresses the cells within
-    ``min_distance`` distance bins and ``min_angle`` angle bins of it. The angle
-    axis wraps around: past its last column it goes on at the first with rho's
-    sign flipped, since (theta - pi, -rho) is the same line. The defaults are
-    ``skimage.transform.hough_line_peaks``'.
+    A candidate is a cell with more than ``threshold`` votes that has the most
+    votes of its (2 min_distance + 1) x (2 min_angle + 1) window (zeros
+    beyond the accumulator). Candidates are visited from the most votes down
+    (ties in raster order); each one kept suppresses the cells within
+    ``min_distance`` distance bins and ``min_angle`` angle bins of it. In that
+    suppression the angle axis wraps around: past its last column it goes on
+    at the first with rho's sign flipped, since (theta - pi, -rho) is the same
+    line. This is ``skimage.transform.hough_line_peaks``, with its defaults,
+    except in two details: skimage reduces a plateau of touching equal cells
+    to its rounded centroid (here: its first cell in raster order), and its
+    wrap maps row r to row R - r, one bin off the exact flip R - 1 - r used
+    here, and leaves row 0 unsuppressed.
 
     Parameters
     ----------

@@ -26,6 +26,11 @@ MUTANTS = [
     Mutant("hl-truncate-rho", "hough-lines", "_hough_lines",
            "np.copysign(_HALF, rho, out=term)", "np.multiply(rho, 0.0, out=term)", passes_visible=False,
            note="truncates rho towards zero instead of rounding: the visible 45-degree votes show it"),
+    Mutant("hl-half-up", "hough-lines", "_hough_lines",
+           "index = rho.astype(np.intp)", "index = np.floor(rho - term + 0.5).astype(np.intp)",
+           passes_visible=False,
+           note="the book's half-up rule instead of scikit-image's ties away from zero: the visible "
+                "-30 degree tie -1.5 goes to -1"),
     Mutant("hl-closed-angle-range", "hough-lines", "default_angles",
            "np.linspace(-np.pi / 2, np.pi / 2, n, endpoint=False)", "np.linspace(-np.pi / 2, np.pi / 2, n)",
            passes_visible=True, note="the default angles include +90 degrees: the visible check passes its own theta"),

@@ -224,3 +224,15 @@ def test_validation_names_the_argument():
         to_half_turn(4.0, 1.0)
     with pytest.raises(ValueError, match="different"):
         polar_line_through((1, 2), (1, 2))
+
+
+def test_peaks_drop_a_cell_that_is_not_the_maximum_of_its_window_as_skimage():
+    """A chain 10, 8, 6 three angle bins apart: 6 is not suppressed by 10, but 8 beats it in its window."""
+    acc = np.zeros((11, 20), dtype=np.uint64)
+    acc[5, 2], acc[5, 5], acc[5, 8] = 10, 8, 6
+    angles, dists = np.deg2rad(np.arange(-90.0, 90.0, 9.0)), np.arange(-5.0, 6.0)
+    kwargs = dict(min_distance=1, min_angle=3, threshold=3)
+    ours = hough_line_peaks(acc, angles, dists, **kwargs)
+    theirs = transform.hough_line_peaks(acc, angles, dists, **kwargs)
+    assert ours[0].tolist() == [10]
+    assert all(np.array_equal(a, b) for a, b in zip(ours, theirs))
