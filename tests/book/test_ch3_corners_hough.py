@@ -174,3 +174,29 @@ def test_the_circle_figure_finds_both_centres():
     for (r, c), radius in (((30, 30), 14), ((48, 68), 20)):
         i = list(radii).index(radius)
         assert np.unravel_index(theirs[i].argmax(), theirs[i].shape) == (r, c)
+
+
+def test_skimage_rounds_rho_ties_away_from_zero_at_the_default_minus_30_degrees():
+    # The hough page and the hough_lines statement: sin(-30 degrees) is exactly -0.5 among the
+    # default angles, so (x, y) = (0, 7) has rho = -3.5 exactly, which scikit-image puts at -4 (half up: -3).
+    angles = np.linspace(-np.pi / 2, np.pi / 2, 180, endpoint=False)
+    assert np.sin(angles[60]) == -0.5
+    one = np.zeros((10, 10), dtype=bool)
+    one[7, 0] = True
+    h, _, dists = transform.hough_line(one)
+    assert dists[h[:, 60].argmax()] == -4.0
+    assert np.array_equal(hough_lines(one)[0], h)
+
+
+def test_the_corner_page_alternatives_to_r_in_skimage():
+    noise = np.random.default_rng(1).random((20, 20))
+    a_rr, a_rc, a_cc = feature.structure_tensor(noise, sigma=1.5, order="rc")
+    det, trace = a_rr * a_cc - a_rc ** 2, a_rr + a_cc
+    lam2 = trace / 2 - np.sqrt((a_rr - a_cc) ** 2 / 4 + a_rc ** 2)
+    assert np.allclose(feature.corner_shi_tomasi(noise, sigma=1.5), lam2)
+    assert np.allclose(feature.corner_harris(noise, method="eps", eps=1e-6, sigma=1.5), 2 * det / (trace + 1e-6))
+    # corner_peaks drops maxima within min_distance of the border by default
+    r2 = np.zeros((9, 9))
+    r2[1, 4], r2[4, 4] = 5.0, 3.0
+    assert feature.corner_peaks(r2, min_distance=2).tolist() == [[4, 4]]
+    assert feature.corner_peaks(r2, min_distance=2, exclude_border=False).tolist() == [[1, 4], [4, 4]]
