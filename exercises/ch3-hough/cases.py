@@ -94,6 +94,14 @@ def slope_intercept_cases(rng):
     ]
 
 
+def _column_zero():
+    # sin(-30 degrees) is exactly -0.5 among the default angles: rho = -y / 2, a tie for every odd y,
+    # which half up (-2.5 -> -2) and ties to even (-2.5 -> -2, -3.5 -> -4) both get wrong somewhere.
+    image = np.zeros((9, 6), dtype=bool)
+    image[:, 0] = True
+    return image
+
+
 def hough_lines_cases(rng):
     lines = _segments((48, 64), [(4, 2, 40, 60), (47, 10, 2, 33), (20, 0, 20, 63)])
     return [
@@ -102,6 +110,7 @@ def hough_lines_cases(rng):
         Call("a square image, 36 angles", (rng.random((20, 20)) < 0.2, np.deg2rad(np.arange(-90.0, 90.0, 5.0)))),
         Call("angles outside [-90, 90)", (rng.random((10, 14)) < 0.3, np.array([2.0, -2.5, 3.1]))),
         Call("float edge strengths vote once", (rng.random((12, 9)) * (rng.random((12, 9)) < 0.4),)),
+        Call("the column x = 0: exact ties -0.5, -1.5, ... at -30 degrees", (_column_zero(),)),
         Call("one pixel at the far corner", (np.pad(np.ones((1, 1)), ((6, 0), (9, 0))),)),
         Call("a 1 x 1 image", (np.ones((1, 1), dtype=bool),)),
         Call("empty image", (np.zeros((7, 5), dtype=bool), np.array([0.0, 1.0]))),

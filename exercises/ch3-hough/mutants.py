@@ -33,7 +33,12 @@ MUTANTS = [
                 "-30 degree tie -1.5 goes to -1"),
     Mutant("hl-closed-angle-range", "hough-lines", "default_angles",
            "np.linspace(-np.pi / 2, np.pi / 2, n, endpoint=False)", "np.linspace(-np.pi / 2, np.pi / 2, n)",
-           passes_visible=True, note="the default angles include +90 degrees: the visible check passes its own theta"),
+           passes_visible=False, note="the default angles include +90 degrees: the visible tie check compares "
+                                      "the default angles"),
+    Mutant("hl-diagonal-of-a-square", "hough-lines", "_distances",
+           "math.hypot(*shape)", "math.hypot(shape[0], shape[0])", passes_visible=True,
+           note="D from the rows alone, as if the image were square: the visible 5 x 5 image is square, and "
+                "the 4 x 3 tie check looks only at the rho of its one vote; the hidden non-square images catch it"),
     Mutant("hl-x-is-row", "hough-lines", "_edge_points",
            "return cols, rows", "return rows, cols", passes_visible=False,
            note="x taken as the row: the visible votes move"),
