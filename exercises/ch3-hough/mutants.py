@@ -26,9 +26,19 @@ MUTANTS = [
     Mutant("hl-truncate-rho", "hough-lines", "_hough_lines",
            "np.copysign(_HALF, rho, out=term)", "np.multiply(rho, 0.0, out=term)", passes_visible=False,
            note="truncates rho towards zero instead of rounding: the visible 45-degree votes show it"),
+    Mutant("hl-half-up", "hough-lines", "_hough_lines",
+           "index = rho.astype(np.intp)", "index = np.floor(rho - term + 0.5).astype(np.intp)",
+           passes_visible=False,
+           note="the book's half-up rule instead of scikit-image's ties away from zero: the visible "
+                "-30 degree tie -1.5 goes to -1"),
     Mutant("hl-closed-angle-range", "hough-lines", "default_angles",
            "np.linspace(-np.pi / 2, np.pi / 2, n, endpoint=False)", "np.linspace(-np.pi / 2, np.pi / 2, n)",
-           passes_visible=True, note="the default angles include +90 degrees: the visible check passes its own theta"),
+           passes_visible=False, note="the default angles include +90 degrees: the visible tie check compares "
+                                      "the default angles"),
+    Mutant("hl-diagonal-of-a-square", "hough-lines", "_distances",
+           "math.hypot(*shape)", "math.hypot(shape[0], shape[0])", passes_visible=True,
+           note="D from the rows alone, as if the image were square: the visible 5 x 5 image is square, and "
+                "the 4 x 3 tie check looks only at the rho of its one vote; the hidden non-square images catch it"),
     Mutant("hl-x-is-row", "hough-lines", "_edge_points",
            "return cols, rows", "return rows, cols", passes_visible=False,
            note="x taken as the row: the visible votes move"),
