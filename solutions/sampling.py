@@ -277,10 +277,11 @@ def downsample(image, factor, *, sigma=None):
 
 def _beyond_nyquist(shape, factor):
     """Mask of the 2-D DFT bins whose frequency exceeds 1 / (2 factor) cycles per pixel along either axis."""
-    rows = np.abs(np.fft.fftfreq(shape[0]))[:, np.newaxis]
-    cols = np.abs(np.fft.rfftfreq(shape[1]))[np.newaxis, :]
-    limit = 0.5 / factor
-    return (rows > limit) | (cols > limit)
+    # Bin i of M stands for |i| / M cycles per pixel; |i| / M > 1 / (2 factor) is tested in integers
+    # (2 factor |i| > M), so that a bin exactly at the limit never depends on floating-point rounding.
+    rows = np.abs(np.fft.fftfreq(shape[0], d=1.0 / shape[0])).round().astype(np.int64)[:, np.newaxis]
+    cols = np.arange(shape[1] // 2 + 1, dtype=np.int64)[np.newaxis, :]
+    return (2 * factor * rows > shape[0]) | (2 * factor * cols > shape[1])
 
 
 def aliased_energy(image, factor):

@@ -125,6 +125,37 @@ def shutter_answers():
             "blur_px": BLUR["velocity"] * BLUR["exposure"], "longest_exposure_s": 1.0 / BLUR["velocity"]}
 
 
+def motion_kernel_cases(rng):
+    return [
+        Call("a whole odd length", (3.0,)),
+        Call("a fractional length", (2.5,)),
+        Call("below one pixel", (0.6,)),
+        Call("exactly one pixel", (1.0,)),
+        Call("a long odd blur: 7 taps", (7.0,)),
+        Call("an integer length", (5,)),
+        Call("a random length", (float(rng.uniform(5, 9)),)),
+        Call("just over a whole number", (6.2,)),
+    ]
+
+
+def capture_moving_cases(rng):
+    scene = rng.uniform(0, 1, (9, 12))
+    return [
+        Call("rolling, a fractional shift per row", (scene,), {"velocity": 730.0, "line_time": 0.0004}),
+        Call("rolling, leftwards past the border", (rng.uniform(0, 1, (7, 6)),),
+             {"velocity": -1250.0, "line_time": 0.001}),
+        Call("global shutter: the scene itself", (scene,), {"velocity": 730.0, "line_time": 0.0004,
+                                                           "shutter": "global"}),
+        Call("no readout time: no skew", (scene,), {"velocity": 900.0, "line_time": 0.0}),
+        Call("uint8 scene gives float64", (rng.integers(0, 256, (6, 8)).astype(np.uint8),),
+             {"velocity": 333.0, "line_time": 0.001}, exact_dtype=True),
+        Call("float32 stays float32", (rng.uniform(0, 1, (5, 7)).astype(np.float32),),
+             {"velocity": 1500.0, "line_time": 0.0007}, exact_dtype=True, rtol=1e-5, atol=1e-6),
+        Call("a shift of more than the width", (rng.uniform(0, 1, (4, 5)),), {"velocity": 4100.0,
+                                                                          "line_time": 0.002}),
+    ]
+
+
 # --- sampling.ipynb -------------------------------------------------------------------------
 
 
@@ -154,6 +185,19 @@ def downsample_cases(rng):
              exact_dtype=True, rtol=1e-5, atol=1e-6),
         Call("factor 1 with sigma: just the blur", (rng.uniform(0, 1, (6, 7)), 1), {"sigma": 0.7}),
         Call("factor larger than the image", (rng.uniform(0, 1, (3, 5)), 8)),
+    ]
+
+
+def aliased_energy_cases(rng):
+    return [
+        Call("random image, odd sizes, factor 2", (rng.uniform(0, 1, (9, 11)), 2)),
+        Call("even sizes: the Nyquist row and column count once", (rng.uniform(0, 1, (8, 10)), 2)),
+        Call("factor 3 on a 12 x 12: bins at exactly 1/6 are kept", (rng.uniform(0, 1, (12, 12)), 3)),
+        Call("factor 1: nothing folds", (rng.uniform(0, 1, (6, 7)), 1)),
+        Call("a constant image: no detail at all", (np.full((5, 6), 0.7), 4)),
+        Call("uint8 counts", (rng.integers(0, 256, (10, 6)).astype(np.uint8), 2)),
+        Call("a grating between the limits", (np.tile(np.cos(2 * np.pi * 0.2 * np.arange(20)), (4, 1)), 2)),
+        Call("a large factor", (rng.uniform(0, 1, (7, 16)), 5)),
     ]
 
 

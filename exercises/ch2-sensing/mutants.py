@@ -50,6 +50,24 @@ MUTANTS = [
            "(image.astype(np.float64) * gains).astype(_float_dtype(image))",
            "image.astype(np.float64) * gains", passes_visible=True,
            note="a float32 image comes back as float64; the visible image is uint8"),
+    # motion_blur_kernel
+    Mutant("mb-round-radius", "motion-kernel", "_box_weights",
+           "int(np.ceil(half - 0.5))", "int(np.round(half))", passes_visible=True,
+           note="rounds half the length for the number of taps: the same for the visible lengths 2 and 4, "
+                "zero taps at the ends for 3 and 7"),
+    Mutant("mb-unnormalised", "motion-kernel", "_box_weights",
+           "return overlap / length", "return overlap", passes_visible=False,
+           note="the overlaps in pixels, not shares: the taps sum to the length"),
+    # capture_moving_scene
+    Mutant("cms-nearest", "capture-moving", "capture_moving_scene",
+           "order=1", "order=0", passes_visible=True,
+           note="nearest neighbour instead of linear interpolation: the visible shifts are whole pixels"),
+    Mutant("cms-sign", "capture-moving", "capture_moving_scene",
+           "- velocity * times", "+ velocity * times", passes_visible=False,
+           note="moves the scene the other way"),
+    Mutant("cms-nowrap", "capture-moving", "capture_moving_scene",
+           'mode="grid-wrap"', 'mode="nearest"', passes_visible=False,
+           note="repeats the edge column instead of wrapping round"),
     # alias_frequency
     Mutant("al-vectors-refused", "alias", "alias_frequency",
            "alias.ndim == 0", "alias.ndim <= 1", passes_visible=True,
@@ -58,6 +76,16 @@ MUTANTS = [
     Mutant("al-no-fold", "alias", "_alias",
            "return np.minimum(folded, rate - folded)", "return folded", passes_visible=False,
            note="forgets that f and fs - f look alike"),
+    # aliased_energy
+    Mutant("ae-nyquist-doubled", "aliased-energy", "aliased_energy",
+           "weights[-1] = 1.0", "weights[-1] = 2.0", passes_visible=True,
+           note="counts the Nyquist column of an even width twice: the visible width is odd"),
+    Mutant("ae-per-pixel-once", "aliased-energy", "aliased_energy",
+           "/ float(image.size) ** 2", "/ float(image.size)", passes_visible=False,
+           note="divides by MN once: the energy of the sum, not the mean square"),
+    Mutant("ae-at-the-limit", "aliased-energy", "_beyond_nyquist",
+           "(2 * factor * rows > shape[0])", "(2 * factor * rows >= shape[0])", passes_visible=False,
+           note="counts a component exactly at the limit, as the visible check warns"),
     # downsample
     Mutant("ds-constant-border", "downsample", "downsample",
            'gaussian_blur(image, check_positive(sigma, "sigma"), mode="reflect")',
