@@ -202,7 +202,7 @@ def aliased_energy_cases(rng):
 
 
 QUANT = {"bits": 14, "step_bits": 7, "precision": 0.0004}
-ALIAS = {"wheel_hz": 26.0, "frame_rate": 24.0, "grating": 0.31, "factor": 3, "detail": 0.09}
+ALIAS = {"wheel_hz": 26.0, "frame_rate": 24.0, "grating": 0.29, "factor": 3, "detail": 0.09}
 
 
 def quantiser_answers():

@@ -184,5 +184,7 @@ def test_graded_instances_differ_from_the_ones_shown():
             if len(text.strip("0.")) >= 3:          # skip numbers too short to be an instance (e.g. "2")
                 assert not re.search(r"(?<![\d.])" + re.escape(text) + r"(?!\d)", shown), (name, text)
     # The data of the numeric questions are not the pages' examples.
-    for data in ("52 000", "1/125", "23.5 mm", "2400 rows", "1/90", "0.31 cycles", "0.0004", "26 times"):
+    for data in ("52 000", "1/125", "23.5 mm", "2400 rows", "1/90", "0.29", "0.0004", "26 times"):
         assert not re.search(r"(?<![\d.])" + re.escape(data), shown), data
+    # The Moire question's grating is not one of Figure 2.23's (0.31 and 0.36 cycles per pixel, kept every 3rd).
+    assert cases.ALIAS["grating"] not in (0.31, 0.36)
