@@ -156,6 +156,19 @@ def capture_moving_cases(rng):
     ]
 
 
+def unsharp_cases(rng):
+    return [
+        Call("random image", (rng.uniform(0, 1, (9, 11)),), {"sigma": 1.3, "amount": 0.8}),
+        Call("amount 0: the image itself", (rng.uniform(0, 1, (5, 6)),), {"sigma": 1.0, "amount": 0.0}),
+        Call("a wide Gaussian: reflect at the border", (rng.uniform(0, 255, (8, 7)),), {"sigma": 2.5, "amount": 1.0}),
+        Call("uint8 image gives float64, unclipped", (rng.integers(0, 256, (7, 9)).astype(np.uint8),),
+             {"sigma": 0.9, "amount": 2.0}, exact_dtype=True),
+        Call("float32 stays float32", (rng.uniform(0, 1, (6, 6)).astype(np.float32),), {"sigma": 1.0, "amount": 1.2},
+             exact_dtype=True, rtol=1e-5, atol=1e-6),
+        Call("a constant image is unchanged", (np.full((5, 5), 0.4),), {"sigma": 1.5, "amount": 3.0}),
+    ]
+
+
 # --- sampling.ipynb -------------------------------------------------------------------------
 
 

@@ -68,6 +68,16 @@ MUTANTS = [
     Mutant("cms-nowrap", "capture-moving", "capture_moving_scene",
            'mode="grid-wrap"', 'mode="nearest"', passes_visible=False,
            note="repeats the edge column instead of wrapping round"),
+    # unsharp_mask
+    Mutant("us-float32-to-float64", "unsharp", "unsharp_mask",
+           ".astype(_float_dtype(image))", "", passes_visible=True,
+           note="a float32 image comes back as float64; the visible image is uint8"),
+    Mutant("us-constant-border", "unsharp", "unsharp_mask",
+           'mode="reflect"', 'mode="constant"', passes_visible=False,
+           note="zero padding: the border pixels are over-sharpened against black"),
+    Mutant("us-blur-not-detail", "unsharp", "unsharp_mask",
+           "work + amount * (work - gaussian_blur", "work - amount * (work - gaussian_blur", passes_visible=False,
+           note="subtracts the detail: a softer image, not a sharper one"),
     # alias_frequency
     Mutant("al-vectors-refused", "alias", "alias_frequency",
            "alias.ndim == 0", "alias.ndim <= 1", passes_visible=True,
