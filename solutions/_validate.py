@@ -267,3 +267,11 @@ def as_same_shape(first, second, names):
     if first.shape != second.shape:
         raise ValueError(f"{names[1]} must have the shape of {names[0]} {first.shape}, got {second.shape}")
     return first, second
+
+
+def check_fraction_dtype(array, name):
+    """Refuse integer dtypes other than uint8 and uint16, whose reading as fractions would be ambiguous."""
+    if array.dtype.kind in "iu" and array.dtype not in (np.uint8, np.uint16):
+        raise TypeError(f"{name} must be float fractions in [0, 1], or a uint8 or uint16 image, "
+                        f"got dtype {array.dtype} (a list of Python ints is int64: write fractions "
+                        f"such as 0.5, or make it np.uint8)")

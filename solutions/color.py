@@ -13,7 +13,7 @@ green.
 """
 import numpy as np
 
-from ._validate import as_channels, as_real_array, check_within
+from ._validate import as_channels, as_real_array, check_fraction_dtype, check_within
 
 # --- input handling ---------------------------------------------------------------
 
@@ -29,18 +29,10 @@ def _to_fractions(array):
     return array.astype(np.float64)
 
 
-def _check_image_integers(array, name):
-    """Refuse integer dtypes other than uint8 and uint16, whose fractions would be ambiguous."""
-    if array.dtype.kind in "iu" and array.dtype not in (np.uint8, np.uint16):
-        raise TypeError(f"{name} must be float fractions in [0, 1], or a uint8 or uint16 image, "
-                        f"got dtype {array.dtype} (a list of Python ints is int64: write fractions "
-                        f"such as 0.5, or make it np.uint8)")
-
-
 def _fractions_in(value, name, channels=3):
     """A finite real ``(..., channels)`` array, values in [0, 1] (or a uint8/uint16 image)."""
     array = as_channels(value, name, channels=channels)
-    _check_image_integers(array, name)
+    check_fraction_dtype(array, name)
     if array.dtype.kind == "f":
         check_within(array, 0.0, 1.0, name)
     return array

@@ -35,10 +35,6 @@ from .filtering import gaussian_blur, gaussian_kernel
 REGIONS = ("flat", "edge", "corner")
 
 
-def _check_image(image):
-    return as_real_array(image, "image", ndims=(2,), finite=True)
-
-
 def _second_moment(image, sigma):
     """Private kernel of :func:`second_moment_matrix` on a validated image."""
     work, _ = _unit_range(image)
@@ -95,7 +91,7 @@ def second_moment_matrix(image, *, sigma=1.0):
     >>> bool(mxx[4, 1] > 0), float(mxy[4, 1]), float(myy[4, 1])
     (True, 0.0, 0.0)
     """
-    image = _check_image(image)
+    image = as_real_array(image, "image", ndims=(2,), finite=True)
     sigma = check_positive(sigma, "sigma")
     return _second_moment(image, sigma)
 
@@ -151,7 +147,7 @@ def harris_response(image, *, sigma=1.0, k=0.05):
     >>> bool(R[2, 2] > 0), bool(R[2, 5] < 0)      # a corner, an edge
     (True, True)
     """
-    image = _check_image(image)
+    image = as_real_array(image, "image", ndims=(2,), finite=True)
     sigma = check_positive(sigma, "sigma")
     k = check_finite_number(k, "k")
     return _harris(image, sigma, k)

@@ -125,6 +125,50 @@ def shutter_answers():
             "blur_px": BLUR["velocity"] * BLUR["exposure"], "longest_exposure_s": 1.0 / BLUR["velocity"]}
 
 
+def motion_kernel_cases(rng):
+    return [
+        Call("a whole odd length", (3.0,)),
+        Call("a fractional length", (2.5,)),
+        Call("below one pixel", (0.6,)),
+        Call("exactly one pixel", (1.0,)),
+        Call("a long odd blur: 7 taps", (7.0,)),
+        Call("an integer length", (5,)),
+        Call("a random length", (float(rng.uniform(5, 9)),)),
+        Call("just over a whole number", (6.2,)),
+    ]
+
+
+def capture_moving_cases(rng):
+    scene = rng.uniform(0, 1, (9, 12))
+    return [
+        Call("rolling, a fractional shift per row", (scene,), {"velocity": 730.0, "line_time": 0.0004}),
+        Call("rolling, leftwards past the border", (rng.uniform(0, 1, (7, 6)),),
+             {"velocity": -1250.0, "line_time": 0.001}),
+        Call("global shutter: the scene itself", (scene,), {"velocity": 730.0, "line_time": 0.0004,
+                                                           "shutter": "global"}),
+        Call("no readout time: no skew", (scene,), {"velocity": 900.0, "line_time": 0.0}),
+        Call("uint8 scene gives float64", (rng.integers(0, 256, (6, 8)).astype(np.uint8),),
+             {"velocity": 333.0, "line_time": 0.001}, exact_dtype=True),
+        Call("float32 stays float32", (rng.uniform(0, 1, (5, 7)).astype(np.float32),),
+             {"velocity": 1500.0, "line_time": 0.0007}, exact_dtype=True, rtol=1e-5, atol=1e-6),
+        Call("a shift of more than the width", (rng.uniform(0, 1, (4, 5)),), {"velocity": 4100.0,
+                                                                          "line_time": 0.002}),
+    ]
+
+
+def unsharp_cases(rng):
+    return [
+        Call("random image", (rng.uniform(0, 1, (9, 11)),), {"sigma": 1.3, "amount": 0.8}),
+        Call("amount 0: the image itself", (rng.uniform(0, 1, (5, 6)),), {"sigma": 1.0, "amount": 0.0}),
+        Call("a wide Gaussian: reflect at the border", (rng.uniform(0, 255, (8, 7)),), {"sigma": 2.5, "amount": 1.0}),
+        Call("uint8 image gives float64, unclipped", (rng.integers(0, 256, (7, 9)).astype(np.uint8),),
+             {"sigma": 0.9, "amount": 2.0}, exact_dtype=True),
+        Call("float32 stays float32", (rng.uniform(0, 1, (6, 6)).astype(np.float32),), {"sigma": 1.0, "amount": 1.2},
+             exact_dtype=True, rtol=1e-5, atol=1e-6),
+        Call("a constant image is unchanged", (np.full((5, 5), 0.4),), {"sigma": 1.5, "amount": 3.0}),
+    ]
+
+
 # --- sampling.ipynb -------------------------------------------------------------------------
 
 
@@ -157,8 +201,21 @@ def downsample_cases(rng):
     ]
 
 
+def aliased_energy_cases(rng):
+    return [
+        Call("random image, odd sizes, factor 2", (rng.uniform(0, 1, (9, 11)), 2)),
+        Call("even sizes: the Nyquist row and column count once", (rng.uniform(0, 1, (8, 10)), 2)),
+        Call("factor 3 on a 12 x 12: bins at exactly 1/6 are kept", (rng.uniform(0, 1, (12, 12)), 3)),
+        Call("factor 1: nothing folds", (rng.uniform(0, 1, (6, 7)), 1)),
+        Call("a constant image: no detail at all", (np.full((5, 6), 0.7), 4)),
+        Call("uint8 counts", (rng.integers(0, 256, (10, 6)).astype(np.uint8), 2)),
+        Call("a grating between the limits", (np.tile(np.cos(2 * np.pi * 0.2 * np.arange(20)), (4, 1)), 2)),
+        Call("a large factor", (rng.uniform(0, 1, (7, 16)), 5)),
+    ]
+
+
 QUANT = {"bits": 14, "step_bits": 7, "precision": 0.0004}
-ALIAS = {"wheel_hz": 26.0, "frame_rate": 24.0, "grating": 0.31, "factor": 3, "detail": 0.09}
+ALIAS = {"wheel_hz": 26.0, "frame_rate": 24.0, "grating": 0.29, "factor": 3, "detail": 0.09}
 
 
 def quantiser_answers():
