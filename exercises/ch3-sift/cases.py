@@ -4,7 +4,7 @@ Only inputs live here; every expected value is computed by the reference in
 ``solutions.sift`` at build time. Each stage is fed the *reference* output of
 the stages before it (the reference octave, DoG stack, candidates, refined
 points, orientations), so one wrong stage cannot fail, or hide a mistake in,
-a later one. Images are at most 128 x 128. ``rng`` is seeded per case set by the build.
+a later one. Images are at most 86 x 96 (each mutant is one more graded notebook). ``rng`` is seeded per case set by the build.
 """
 import math
 
@@ -27,8 +27,9 @@ EDGE_R = 10.0
 
 
 def _photos():
-    return {"camera": data.camera()[::4, ::4], "coins": data.coins()[::3, ::3][:96, :128],
-            "astronaut": data.astronaut()[::4, ::4, 1]}
+    # small on purpose (at most 86 x 96): every mutant is one more graded notebook
+    return {"camera": data.camera()[::6, ::6], "coins": data.coins()[::4, ::4][:72, :96],
+            "astronaut": data.astronaut()[::6, ::6, 1]}
 
 
 def _octaves(image, upsampling=1):
@@ -67,8 +68,8 @@ def dog_cases(rng):
 def extrema_cases(rng):
     photos = _photos()
     cases = []
-    for name, image in photos.items():
-        dog = _dog(image)
+    for name in ("camera", "astronaut"):
+        dog = _dog(photos[name])
         cases.append(Call(f"DoG of {name}, threshold 0.8 c_dog", (dog,), {"threshold": 0.8 * 0.04 / 3}))
     cases.append(Call("DoG of camera, octave 1, threshold 0", (_dog(photos["camera"], 1),)))
     noise = rng.normal(size=(5, 17, 19))
@@ -147,7 +148,7 @@ def orientation_cases(rng):
     photos = _photos()
     cases = []
     for name in ("camera", "astronaut"):
-        for image, row, col, sigma in _keypoints(photos[name], 4):
+        for image, row, col, sigma in _keypoints(photos[name], 3):
             cases.append(Call(f"keypoint of {name} at ({row:.1f}, {col:.1f})", (image, row, col, sigma)))
     image = _octaves(photos["coins"])[0][2]
     cases.append(Call("near the top-left corner (window clipped)", (image, 1.3, 2.6, 2.5)))
@@ -159,7 +160,7 @@ def orientation_cases(rng):
 def principal_cases(rng):
     photos = _photos()
     cases = []
-    for image, row, col, sigma in _keypoints(photos["camera"], 5):
+    for image, row, col, sigma in _keypoints(photos["camera"], 4):
         cases.append(Call("histogram of a camera keypoint", (orientation_histogram(image, row, col, sigma),)))
     two = np.zeros(36)
     two[[3, 4, 5]] = [2.0, 5.0, 1.0]
@@ -178,12 +179,12 @@ def descriptor_cases(rng):
     photos = _photos()
     cases = []
     for name in ("camera", "astronaut"):
-        for image, row, col, sigma in _keypoints(photos[name], 3):
+        for image, row, col, sigma in _keypoints(photos[name], 2):
             for theta in principal_orientations(orientation_histogram(image, row, col, sigma))[:1]:
                 cases.append(Call(f"keypoint of {name} at ({row:.1f}, {col:.1f})", (image, row, col, sigma,
                                                                                    float(theta))))
     image = _octaves(photos["coins"])[0][1]
-    cases.append(Call("rotated 2 rad, near the border", (image, 3.4, 120.2, 2.2, 2.0)))
+    cases.append(Call("rotated 2 rad, near the border", (image, 3.4, 92.2, 2.2, 2.0)))
     cases.append(Call("3 x 3 cells of 6 bins", (image, 50.0, 60.0, 2.0, 0.7),
                       {"n_hist": 3, "n_ori": 6, "lambda_descr": 4.0}))
     cases.append(Call("a flat patch gives zeros", (np.full((30, 30), 0.4), 15.0, 15.0, 2.0, 1.0)))

@@ -3,7 +3,11 @@
 Each must be rejected by the hidden cases. ``passes_visible`` marks the ones
 that also pass the notebook's visible check (caught by hidden cases only).
 
-SIFT is staged, so the chapter standard asks for **one mutant per submission**:
+SIFT is staged, so the chapter standard asks for **one mutant per submission**, and each
+submission costs a kernel at grading: the catalogue keeps the four the issue names (the wrong
+neighbourhood, no edge rejection, a missed orientation normalisation, no ratio test), one that
+passes the visible check for every exercise where one exists, and one more where a stage's most
+likely slip differs from those (15 in all).
 ``tests/autograder/test_assignments.py`` builds one submission per mutant, with
 every other cell the reference's, and the hidden cases of each stage are fed
 the *reference* output of the stages before it (``cases.py``).
@@ -23,9 +27,6 @@ MUTANTS = [
     Mutant("octave-absolute-blur", "octave-from-seed", "_octave",
            "math.sqrt(after ** 2 - before ** 2)", "after", passes_visible=False,
            note="blurs each image by its whole sigma on top of the last: far too blurred"),
-    Mutant("octave-zero-padding", "octave-from-seed", "_octave",
-           'mode="reflect"', 'mode="constant"', passes_visible=False,
-           note="zero padding darkens the border (the visible impulse's tails reach it)"),
     # B: difference_of_gaussians
     Mutant("dog-lower-minus-upper", "difference-of-gaussians", "difference_of_gaussians",
            "octave[1:] - octave[:-1]", "octave[:-1] - octave[1:]", passes_visible=False,
@@ -37,19 +38,10 @@ MUTANTS = [
     Mutant("extrema-maxima-only", "local-extrema", "_extrema",
            "keep = is_max | is_min", "keep = is_max", passes_visible=True,
            note="forgets the minima; the visible example has maxima only"),
-    Mutant("extrema-strict", "local-extrema", "_extrema",
-           "is_max &= centre >= neighbour", "is_max &= centre > neighbour", passes_visible=False,
-           note="'>' for the maxima: the visible tie is lost"),
     # D: refine_extrema
     Mutant("refine-offset-sign", "refine-extrema", "_offsets",
            "off[regular] = -np.linalg.solve", "off[regular] = np.linalg.solve", passes_visible=False,
            note="+H^-1 g: walks away from the peak"),
-    Mutant("refine-no-half", "refine-extrema", "_refine",
-           "values = d + 0.5 * np.sum(g * off, axis=1)", "values = d + np.sum(g * off, axis=1)",
-           passes_visible=False, note="the value at the peak without the factor 1/2"),
-    Mutant("refine-never-moves", "refine-extrema", "_refine",
-           "keys = np.where(ok[:, None], moved, keys)", "keys = keys", passes_visible=False,
-           note="never moves to the neighbouring sample: the visible peak a row away is not converged"),
     Mutant("refine-moves-at-half", "refine-extrema", "_refine",
            "np.where(off > OFFSET_MAX, 1, np.where(off < -OFFSET_MAX, -1, 0))",
            "np.where(off > 0.5, 1, np.where(off < -0.5, -1, 0))", passes_visible=True,
@@ -59,61 +51,34 @@ MUTANTS = [
     Mutant("mask-no-edge-rejection", "keypoint-mask", "_keep",
            "return contrast & not_edge", "return contrast", passes_visible=False,
            note="no edge rejection: the visible ridge and saddle stay"),
-    Mutant("mask-ratio-inclusive", "keypoint-mask", "_keep",
-           "(trace * trace < (c_edge + 1) ** 2 / c_edge * det)", "(trace * trace <= (c_edge + 1) ** 2 / c_edge * det)",
-           passes_visible=True, note="'<=': keeps a curvature ratio of exactly c_edge (a hidden case)"),
     Mutant("mask-ratio-is-r", "keypoint-mask", "_keep",
            "(c_edge + 1) ** 2 / c_edge * det", "c_edge * det", passes_visible=True,
            note="compares tr^2/det with r instead of (r + 1)^2 / r: rejects ratios 8 and 9"),
     # F: orientation_histogram
-    Mutant("orientation-no-gaussian-weight", "orientation-histogram", "_histogram",
-           "votes = weight * magnitude[r0:r1 + 1, c0:c1 + 1]", "votes = magnitude[r0:r1 + 1, c0:c1 + 1]",
-           passes_visible=False, note="every pixel of the window counts equally"),
     Mutant("orientation-bin-floor", "orientation-histogram", "_histogram",
            "np.floor(theta / TWO_PI * n_bins + 0.5)", "np.floor(theta / TWO_PI * n_bins)", passes_visible=True,
            note="bins start at their angle instead of being centred on it; the visible angles are all 0"),
-    Mutant("orientation-no-smoothing", "orientation-histogram", "_histogram",
-           "for _ in range(6):", "for _ in range(0):", passes_visible=False, note="no smoothing"),
     # G: principal_orientations
-    Mutant("principal-no-parabola", "principal-orientations", "_principal",
-           "(peaks + shift)", "(peaks + 0 * shift)", passes_visible=False, note="bin centres only"),
-    Mutant("principal-global-max-only", "principal-orientations", "_principal",
-           "(hist >= c_max * top)", "(hist >= top)", passes_visible=False,
-           note="one orientation per keypoint: the second peak within 80 % is lost"),
     Mutant("principal-strict-peak", "principal-orientations", "_principal",
            "(hist >= before) & (hist >= after)", "(hist > before) & (hist > after)", passes_visible=True,
            note="'>' for a peak: a flat top of two equal bins gives no orientation; the visible peaks are strict"),
-    Mutant("principal-no-wrap", "principal-orientations", "_principal",
-           "return np.mod((peaks + shift) * TWO_PI / len(hist), TWO_PI)",
-           "return (peaks + shift) * TWO_PI / len(hist)", passes_visible=False,
-           note="a peak at bin 0 pulled back gives a negative angle"),
     # H: sift_descriptor
     Mutant("descriptor-no-orientation-normalisation", "sift-descriptor", "_descriptor",
-           "relative = np.mod(angle[r0:r1 + 1, c0:c1 + 1][inside] - theta, TWO_PI)",
-           "relative = angle[r0:r1 + 1, c0:c1 + 1][inside]", passes_visible=False,
+           "relative = np.mod(angle[inside] - theta, TWO_PI)",
+           "relative = angle[inside]", passes_visible=False,
            note="a missed orientation normalisation: absolute gradient angles, not relative to theta; "
                 "the visible rot90 check catches it"),
     Mutant("descriptor-no-clip", "sift-descriptor", "_descriptor",
            "hist = np.minimum(hist / norm, CLIP)", "hist = hist / norm", passes_visible=True,
            note="no clipping at 0.2: still unit length and rotation invariant"),
-    Mutant("descriptor-no-gaussian", "sift-descriptor", "_descriptor",
-           "* np.exp(-(u * u + v * v) / (2 * lambda_descr ** 2))", "* 1.0", passes_visible=True,
-           note="no Gaussian weight over the grid: still unit length and invariant"),
     # I: match_descriptors
     Mutant("match-no-ratio-test", "match-descriptors", "_match",
            "if max_ratio < 1.0:", "if False:", passes_visible=False,
            note="no ratio test: every nearest neighbour is a match"),
-    Mutant("match-squared-ratio", "match-descriptors", "_match",
-           "keep &= ordered[:, 0] < max_ratio * ordered[:, 1]",
-           "keep &= ordered[:, 0] ** 2 < max_ratio * ordered[:, 1] ** 2", passes_visible=False,
-           note="the ratio of squared distances"),
     Mutant("match-ignores-cross-check", "match-descriptors", "_match",
            "if cross_check:", "if False:", passes_visible=True, note="the visible example does not cross-check"),
     # J: fit_homography
     Mutant("dlt-no-normalisation", "fit-homography", "_normaliser",
            "scale = np.sqrt(2) / spread if spread > 0 else 1.0", "scale = 1.0", passes_visible=True,
            note="centred but unscaled: exact data still fit; noisy data give another least-squares answer"),
-    Mutant("dlt-xy-swapped", "fit-homography", "_dlt",
-           "x, y, u, v = s[:, 0], s[:, 1], d[:, 0], d[:, 1]", "y, x, v, u = s[:, 0], s[:, 1], d[:, 0], d[:, 1]",
-           passes_visible=False, note="rows and columns exchanged"),
 ]

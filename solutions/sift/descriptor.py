@@ -43,8 +43,14 @@ CLIP = 0.2
 
 
 def _gradients(image):
-    """Magnitude and angle in [0, 2 pi) of the central-difference gradient (x = column, y = row)."""
+    """The central-difference gradient (gy, gx) of the image (x = column, y = row)."""
     gy, gx = np.gradient(image)
+    return gy, gx
+
+
+def _polar(gradient, r0, r1, c0, c1):
+    """Magnitude and angle in [0, 2 pi) of the gradient in rows r0..r1, columns c0..c1 (only where needed)."""
+    gy, gx = gradient[0][r0:r1 + 1, c0:c1 + 1], gradient[1][r0:r1 + 1, c0:c1 + 1]
     return np.hypot(gx, gy), np.mod(np.arctan2(gy, gx), TWO_PI)
 
 
@@ -58,16 +64,16 @@ def _check_image_point(image, row, col, sigma):
     return image, row, col, sigma
 
 
-def _histogram(magnitude, angle, row, col, sigma, n_bins, lambda_ori):
+def _histogram(gradient, row, col, sigma, n_bins, lambda_ori):
     radius = 3 * lambda_ori * sigma
-    r0, r1 = max(0, math.ceil(row - radius)), min(angle.shape[0] - 1, math.floor(row + radius))
-    c0, c1 = max(0, math.ceil(col - radius)), min(angle.shape[1] - 1, math.floor(col + radius))
+    r0, r1 = max(0, math.ceil(row - radius)), min(gradient[0].shape[0] - 1, math.floor(row + radius))
+    c0, c1 = max(0, math.ceil(col - radius)), min(gradient[0].shape[1] - 1, math.floor(col + radius))
+    magnitude, theta = _polar(gradient, r0, r1, c0, c1)
     rows = np.arange(r0, r1 + 1)[:, None]
     cols = np.arange(c0, c1 + 1)[None, :]
     weight = np.exp(-((rows - row) ** 2 + (cols - col) ** 2) / (2 * (lambda_ori * sigma) ** 2))
-    theta = angle[r0:r1 + 1, c0:c1 + 1]
     bins = np.floor(theta / TWO_PI * n_bins + 0.5).astype(np.int64) % n_bins
-    votes = weight * magnitude[r0:r1 + 1, c0:c1 + 1]
+    votes = weight * magnitude
     hist = np.bincount(bins.ravel(), weights=votes.ravel(), minlength=n_bins)
     before, after = np.arange(-1, n_bins - 1), np.arange(1, n_bins + 1) % n_bins
     for _ in range(6):
@@ -109,15 +115,15 @@ def orientation_histogram(image, row, col, sigma, *, n_bins=36, lambda_ori=1.5):
     image, row, col, sigma = _check_image_point(image, row, col, sigma)
     n_bins = check_int(n_bins, "n_bins", minimum=3)
     lambda_ori = check_positive(lambda_ori, "lambda_ori")
-    magnitude, angle = _gradients(image)
-    return _histogram(magnitude, angle, row, col, sigma, n_bins, lambda_ori)
+    return _histogram(_gradients(image), row, col, sigma, n_bins, lambda_ori)
 
 
 def _principal(hist, c_max):
     top = hist.max()
     if not top > 0:
         return np.zeros(0)
-    before, after = np.roll(hist, 1), np.roll(hist, -1)
+    n = len(hist)
+    before, after = hist[np.arange(-1, n - 1)], hist[np.arange(1, n + 1) % n]
     peaks = np.flatnonzero((hist >= before) & (hist >= after) & (hist >= c_max * top))
     h0, h1, h2 = before[peaks], hist[peaks], after[peaks]
     curvature = h0 - 2 * h1 + h2
@@ -157,11 +163,12 @@ def principal_orientations(hist, *, c_max=0.8):
     return _principal(hist, c_max)
 
 
-def _descriptor(magnitude, angle, row, col, sigma, theta, n_hist, n_ori, lambda_descr):
+def _descriptor(gradient, row, col, sigma, theta, n_hist, n_ori, lambda_descr):
     half = lambda_descr * (1 + 1 / n_hist)
     reach = math.sqrt(2) * half * sigma
-    r0, r1 = max(0, math.ceil(row - reach)), min(angle.shape[0] - 1, math.floor(row + reach))
-    c0, c1 = max(0, math.ceil(col - reach)), min(angle.shape[1] - 1, math.floor(col + reach))
+    r0, r1 = max(0, math.ceil(row - reach)), min(gradient[0].shape[0] - 1, math.floor(row + reach))
+    c0, c1 = max(0, math.ceil(col - reach)), min(gradient[0].shape[1] - 1, math.floor(col + reach))
+    magnitude, angle = _polar(gradient, r0, r1, c0, c1)
     dy = np.arange(r0, r1 + 1, dtype=np.float64)[:, None] - row
     dx = np.arange(c0, c1 + 1, dtype=np.float64)[None, :] - col
     cos, sin = math.cos(theta), math.sin(theta)
@@ -169,17 +176,23 @@ def _descriptor(magnitude, angle, row, col, sigma, theta, n_hist, n_ori, lambda_
     v = (-dx * sin + dy * cos) / sigma
     inside = np.maximum(np.abs(u), np.abs(v)) < half
     u, v = u[inside], v[inside]
-    weight = magnitude[r0:r1 + 1, c0:c1 + 1][inside] * np.exp(-(u * u + v * v) / (2 * lambda_descr ** 2))
-    relative = np.mod(angle[r0:r1 + 1, c0:c1 + 1][inside] - theta, TWO_PI)
+    weight = magnitude[inside] * np.exp(-(u * u + v * v) / (2 * lambda_descr ** 2))
+    relative = np.mod(angle[inside] - theta, TWO_PI)
     width = 2 * lambda_descr / n_hist
     # trilinear interpolation as tent weights: a pixel gives 1 - |distance| / spacing to each of the
     # (at most 2) nearest cell rows, cell columns and orientation bins
     centres = (np.arange(n_hist) - (n_hist - 1) / 2) * width
     wv = np.maximum(0.0, 1 - np.abs(v[:, None] - centres) / width)                  # (P, n_hist)
     wu = np.maximum(0.0, 1 - np.abs(u[:, None] - centres) / width)
-    bins = np.arange(n_ori) * (TWO_PI / n_ori)
-    gap = np.abs(np.mod(relative[:, None] - bins + math.pi, TWO_PI) - math.pi)
-    wo = np.maximum(0.0, 1 - gap / (TWO_PI / n_ori))                                 # (P, n_ori)
+    # the two nearest bins of each angle (bin k centred on 2 pi k / n_ori), circularly
+    position = relative * (n_ori / TWO_PI)
+    low = np.floor(position)
+    frac = position - low
+    low = low.astype(np.int64) % n_ori
+    pixel = np.arange(len(u))
+    wo = np.zeros((len(u), n_ori))                                                    # (P, n_ori)
+    wo[pixel, low] = 1 - frac
+    wo[pixel, (low + 1) % n_ori] += frac
     cells = (wv[:, :, None] * wu[:, None, :]).reshape(len(u), n_hist * n_hist) * weight[:, None]
     hist = (cells.T @ wo).ravel()        # entry (i * n_hist + j) * n_ori + k
     norm = np.linalg.norm(hist)
@@ -226,5 +239,4 @@ def sift_descriptor(image, row, col, sigma, theta, *, n_hist=4, n_ori=8, lambda_
     n_hist = check_int(n_hist, "n_hist", minimum=1)
     n_ori = check_int(n_ori, "n_ori", minimum=2)
     lambda_descr = check_positive(lambda_descr, "lambda_descr")
-    magnitude, angle = _gradients(image)
-    return _descriptor(magnitude, angle, row, col, sigma, theta, n_hist, n_ori, lambda_descr)
+    return _descriptor(_gradients(image), row, col, sigma, theta, n_hist, n_ori, lambda_descr)

@@ -25,7 +25,7 @@ import numpy as np
 from .._validate import as_real_array, check_finite_number, check_int, check_positive
 from .descriptor import _descriptor, _gradients, _histogram, _principal
 from .detector import _extrema, _keep, _refine
-from .scale_space import _scale_space, n_octaves_for
+from .scale_space import _result_dtype, _scale_space, n_octaves_for
 
 
 def _contrast_threshold(c_dog, n_scales):
@@ -57,12 +57,14 @@ def detect_and_describe(image, *, upsampling=2, n_octaves=8, n_scales=3, sigma_m
 
     Returns
     -------
-    keypoints : (K, 4) ndarray of float64
+    keypoints : (K, 4) ndarray
+        float64 for integer or boolean images, else the image's floating dtype (all the
+        arithmetic is float64; a float32 image gives float32 keypoints and descriptors).
         ``(row, col, sigma, theta)`` per keypoint: position and scale in input
         pixels, orientation in radians in [0, 2 pi). A point with several
         orientations appears once for each.
-    descriptors : (K, n_hist * n_hist * n_ori) ndarray of float64
-        Unit-length descriptors, row k for keypoint k.
+    descriptors : (K, n_hist * n_hist * n_ori) ndarray
+        Unit-length descriptors, row k for keypoint k, of the same dtype as ``keypoints``.
 
     See Also
     --------
@@ -116,13 +118,13 @@ def detect_and_describe(image, *, upsampling=2, n_octaves=8, n_scales=3, sigma_m
         for (s, _, _), (row, col), sigma in zip(keys[inside], position[inside], scale[inside]):
             if s not in gradients:
                 gradients[s] = _gradients(octave[s])
-            magnitude, angle = gradients[s]
             r, c, sg = row / delta, col / delta, sigma / delta
-            hist = _histogram(magnitude, angle, r, c, sg, n_bins, lambda_ori)
+            hist = _histogram(gradients[s], r, c, sg, n_bins, lambda_ori)
             for theta in _principal(hist, c_max):
                 keypoints.append((row, col, sigma, theta))
-                descriptors.append(_descriptor(magnitude, angle, r, c, sg, theta, n_hist, n_ori, lambda_descr))
+                descriptors.append(_descriptor(gradients[s], r, c, sg, theta, n_hist, n_ori, lambda_descr))
     length = n_hist * n_hist * n_ori
+    dtype = _result_dtype(image)
     if not keypoints:
-        return np.zeros((0, 4)), np.zeros((0, length))
-    return np.array(keypoints, dtype=np.float64), np.array(descriptors, dtype=np.float64)
+        return np.zeros((0, 4), dtype=dtype), np.zeros((0, length), dtype=dtype)
+    return np.array(keypoints, dtype=dtype), np.array(descriptors, dtype=dtype)

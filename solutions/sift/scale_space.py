@@ -39,6 +39,11 @@ def _unit_float(image):
     return image.astype(np.float64)
 
 
+def _result_dtype(array):
+    """float64 arithmetic throughout; a floating input's dtype is kept for the result (chapter standard)."""
+    return array.dtype if array.dtype.kind == "f" else np.dtype(np.float64)
+
+
 def _octave(seed, sigmas):
     levels = [seed]
     for before, after in zip(sigmas[:-1], sigmas[1:]):
@@ -58,8 +63,8 @@ def octave_from_seed(seed, sigmas):
 
     Returns
     -------
-    octave : (S, M, N) ndarray of float64
-        ``octave[0] = seed``; ``octave[s]`` is ``octave[s - 1]`` blurred by
+    octave : (S, M, N) ndarray
+        float64 (computed in float64; a floating seed's dtype, e.g. float32, is kept). ``octave[0] = seed``; ``octave[s]`` is ``octave[s - 1]`` blurred by
         ``sqrt(sigmas[s]**2 - sigmas[s - 1]**2)`` with ``gaussian_blur(...,
         mode='reflect')`` (radius ``int(4 sigma + 0.5)``).
 
@@ -74,11 +79,11 @@ def octave_from_seed(seed, sigmas):
     >>> octave.shape, bool(octave[2].max() < octave[1].max() < 1)
     ((3, 8, 8), True)
     """
-    seed = as_real_array(seed, "seed", ndims=(2,)).astype(np.float64)
+    seed = as_real_array(seed, "seed", ndims=(2,))
     sigmas = as_real_array(sigmas, "sigmas", ndims=(1,), kinds="iuf", finite=True).astype(np.float64)
     if (sigmas <= 0).any() or (np.diff(sigmas) <= 0).any():
         raise ValueError("sigmas must be above 0 and strictly increasing")
-    return _octave(seed, sigmas)
+    return _octave(seed.astype(np.float64), sigmas).astype(_result_dtype(seed), copy=False)
 
 
 def difference_of_gaussians(octave):
@@ -91,17 +96,19 @@ def difference_of_gaussians(octave):
 
     Returns
     -------
-    dog : (S - 1, M, N) ndarray of float64
+    dog : (S - 1, M, N) ndarray
+        float64, or the octave's floating dtype (float32 stays float32).
 
     Examples
     --------
     >>> difference_of_gaussians(np.arange(3.0)[:, None, None] * np.ones((3, 2, 2)))[:, 0, 0]
     array([1., 1.])
     """
-    octave = as_real_array(octave, "octave", ndims=(3,)).astype(np.float64)
+    octave = as_real_array(octave, "octave", ndims=(3,))
     if octave.shape[0] < 2:
         raise ValueError(f"octave must hold at least 2 images, got {octave.shape[0]}")
-    return octave[1:] - octave[:-1]
+    work = octave.astype(np.float64)
+    return (work[1:] - work[:-1]).astype(_result_dtype(octave), copy=False)
 
 
 def _upsample(image, factor):
@@ -185,7 +192,8 @@ def gaussian_scale_space(image, *, sigma_min=1.6, n_scales=3, n_octaves=8, sigma
 
     Returns
     -------
-    octaves : list of (n_scales + 3, M_o, N_o) ndarrays of float64
+    octaves : list of (n_scales + 3, M_o, N_o) ndarrays
+        Computed in float64; float64 for integer or boolean images, else the image's floating dtype.
     sigmas : (n_octaves, n_scales + 3) ndarray of float64
         The blur of each image in input pixels (``scale_space_sigmas`` of ``sigma_min / upsampling``).
 
@@ -205,7 +213,8 @@ def gaussian_scale_space(image, *, sigma_min=1.6, n_scales=3, n_octaves=8, sigma
     if upsampling not in (1, 2, 4):
         raise ValueError(f"upsampling must be 1, 2 or 4, got {upsampling!r}")
     n = n_octaves_for(image.shape, upsampling, n_octaves)
-    return _scale_space(image, sigma_min, n_scales, n, sigma_in, upsampling)
+    octaves, sigmas = _scale_space(image, sigma_min, n_scales, n, sigma_in, upsampling)
+    return [octave.astype(_result_dtype(image), copy=False) for octave in octaves], sigmas
 
 
 def dog_log_gap(sigma, k, *, at="lower", truncate=4.0):

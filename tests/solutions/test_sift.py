@@ -313,7 +313,14 @@ def test_detector_dtype_grid():
     from_float, _ = detect_and_describe(image / 255.0, upsampling=1)
     from_float32, d32 = detect_and_describe((image / 255.0).astype(np.float32), upsampling=1)
     assert np.allclose(from_uint8, from_float) and len(from_float32) == len(from_float)
-    assert d32.dtype == np.float64
+    assert from_float32.dtype == d32.dtype == np.float32 and from_float.dtype == np.float64
+    # the chapter standard: float dtypes are kept (computed in float64, returned in the input's dtype)
+    seed32 = (image[:20, :24] / 255.0).astype(np.float32)
+    octave = octave_from_seed(seed32, [1.0, 1.4, 2.0])
+    assert octave.dtype == np.float32 and difference_of_gaussians(octave).dtype == np.float32
+    assert np.allclose(octave, octave_from_seed(seed32.astype(np.float64), [1.0, 1.4, 2.0]), atol=1e-6)
+    assert octave_from_seed(image[:20, :24], [1.0, 1.4]).dtype == np.float64
+    assert {o.dtype for o in gaussian_scale_space(seed32, upsampling=1)[0]} == {np.dtype(np.float32)}
 
 
 def transformed_pair(angle_degrees, scale):
