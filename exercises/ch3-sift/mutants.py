@@ -29,7 +29,7 @@ MUTANTS = [
            note="blurs each image by its whole sigma on top of the last: far too blurred"),
     # B: difference_of_gaussians
     Mutant("dog-lower-minus-upper", "difference-of-gaussians", "difference_of_gaussians",
-           "octave[1:] - octave[:-1]", "octave[:-1] - octave[1:]", passes_visible=False,
+           "work[1:] - work[:-1]", "work[:-1] - work[1:]", passes_visible=False,
            note="the sign of the DoG flipped"),
     # C: local_extrema
     Mutant("extrema-8-neighbours", "local-extrema", "_extrema",

@@ -72,7 +72,8 @@ def match_descriptors(descriptors1, descriptors2, *, max_ratio=0.8, cross_check=
     max_ratio : float, optional
         Keep a match if ``nearest < max_ratio * second nearest`` (0.8, Lowe's value);
         1 or more switches the test off. With one descriptor in the second image
-        and ``max_ratio < 1``, nothing is kept (no second neighbour to compare with).
+        and ``max_ratio < 1``, nothing is kept (no second neighbour to compare with);
+        here scikit-image differs: it then skips the test and keeps every match.
     cross_check : bool, optional
         Also require that the first descriptor is the nearest to its match.
 

@@ -435,3 +435,10 @@ def test_stitching_two_halves_gives_the_scene_back():
 def test_errors_name_the_argument(call, name):
     with pytest.raises((TypeError, ValueError), match=name):
         call()
+
+
+def test_match_with_one_candidate_differs_from_skimage_as_documented():
+    a, b = np.random.default_rng(5).random((6, 8)), np.random.default_rng(6).random((1, 8))
+    assert match_descriptors(a, b).shape == (0, 2)                       # no second neighbour: nothing passes
+    assert len(sk_match(a, b, metric="euclidean", max_ratio=0.8, cross_check=False)) == 6   # skimage skips the test
+    assert np.array_equal(match_descriptors(a, b, max_ratio=1.0), sk_match(a, b, metric="euclidean", max_ratio=1.0, cross_check=False))
