@@ -442,3 +442,15 @@ def test_match_with_one_candidate_differs_from_skimage_as_documented():
     assert match_descriptors(a, b).shape == (0, 2)                       # no second neighbour: nothing passes
     assert len(sk_match(a, b, metric="euclidean", max_ratio=0.8, cross_check=False)) == 6   # skimage skips the test
     assert np.array_equal(match_descriptors(a, b, max_ratio=1.0), sk_match(a, b, metric="euclidean", max_ratio=1.0, cross_check=False))
+
+
+def test_edge_test_is_stricter_than_skimage_as_documented():
+    from skimage.feature.sift import _edgeness
+    threshold = (10 + 1) ** 2 / 10
+    # a saddle with zero trace and a curvature ratio of exactly 10 both pass skimage's |tr^2/det| <= threshold
+    assert abs(_edgeness(1.0, -1.0, 0.0)) <= threshold and abs(_edgeness(-10.0, -1.0, 0.0)) <= threshold
+    rows, cols = np.mgrid[:5, :5].astype(float)
+    saddle = 0.5 * ((cols - 2) ** 2 - (rows - 2) ** 2)          # Dxx = 1, Dyy = -1
+    ratio10 = -0.5 * (10 * (cols - 2) ** 2 + (rows - 2) ** 2)   # Dxx = -10, Dyy = -1
+    dog = np.stack([saddle, saddle, ratio10, ratio10])
+    assert keypoint_mask(dog, [[1, 2, 2], [2, 2, 2]], [1.0, 1.0]).tolist() == [False, False]
