@@ -15,8 +15,10 @@ Differences from scikit-image: the descriptor is kept as unit-length floats
 (skimage multiplies by 512 and stores uint8); orientation bin b is centred on
 ``2 pi b / n_bins`` (skimage adds half a bin when it reads the angle back);
 angles are ``atan2(gy, gx)`` from the x axis (skimage's are ``atan2(gx, gy)``,
-from the row axis); and an edge point needs ``det > 0`` (Lowe), where skimage
-compares ``|tr**2 / det|`` only.
+from the row axis); and an edge point needs ``det > 0`` and a strict
+``tr**2 / det < (c_edge + 1)**2 / c_edge`` (Lowe), where skimage keeps
+``|tr**2 / det| <= (c_edge + 1)**2 / c_edge``. A float32 image gives float32
+results (the arithmetic is float64).
 """
 import math
 
