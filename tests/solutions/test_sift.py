@@ -313,7 +313,14 @@ def test_detector_dtype_grid():
     from_float, _ = detect_and_describe(image / 255.0, upsampling=1)
     from_float32, d32 = detect_and_describe((image / 255.0).astype(np.float32), upsampling=1)
     assert np.allclose(from_uint8, from_float) and len(from_float32) == len(from_float)
-    assert d32.dtype == np.float64
+    assert from_float32.dtype == d32.dtype == np.float32 and from_float.dtype == np.float64
+    # the chapter standard: float dtypes are kept (computed in float64, returned in the input's dtype)
+    seed32 = (image[:20, :24] / 255.0).astype(np.float32)
+    octave = octave_from_seed(seed32, [1.0, 1.4, 2.0])
+    assert octave.dtype == np.float32 and difference_of_gaussians(octave).dtype == np.float32
+    assert np.allclose(octave, octave_from_seed(seed32.astype(np.float64), [1.0, 1.4, 2.0]), atol=1e-6)
+    assert octave_from_seed(image[:20, :24], [1.0, 1.4]).dtype == np.float64
+    assert {o.dtype for o in gaussian_scale_space(seed32, upsampling=1)[0]} == {np.dtype(np.float32)}
 
 
 def transformed_pair(angle_degrees, scale):
@@ -428,3 +435,22 @@ def test_stitching_two_halves_gives_the_scene_back():
 def test_errors_name_the_argument(call, name):
     with pytest.raises((TypeError, ValueError), match=name):
         call()
+
+
+def test_match_with_one_candidate_differs_from_skimage_as_documented():
+    a, b = np.random.default_rng(5).random((6, 8)), np.random.default_rng(6).random((1, 8))
+    assert match_descriptors(a, b).shape == (0, 2)                       # no second neighbour: nothing passes
+    assert len(sk_match(a, b, metric="euclidean", max_ratio=0.8, cross_check=False)) == 6   # skimage skips the test
+    assert np.array_equal(match_descriptors(a, b, max_ratio=1.0), sk_match(a, b, metric="euclidean", max_ratio=1.0, cross_check=False))
+
+
+def test_edge_test_is_stricter_than_skimage_as_documented():
+    from skimage.feature.sift import _edgeness
+    threshold = (10 + 1) ** 2 / 10
+    # a saddle with zero trace and a curvature ratio of exactly 10 both pass skimage's |tr^2/det| <= threshold
+    assert abs(_edgeness(1.0, -1.0, 0.0)) <= threshold and abs(_edgeness(-10.0, -1.0, 0.0)) <= threshold
+    rows, cols = np.mgrid[:5, :5].astype(float)
+    saddle = 0.5 * ((cols - 2) ** 2 - (rows - 2) ** 2)          # Dxx = 1, Dyy = -1
+    ratio10 = -0.5 * (10 * (cols - 2) ** 2 + (rows - 2) ** 2)   # Dxx = -10, Dyy = -1
+    dog = np.stack([saddle, saddle, ratio10, ratio10])
+    assert keypoint_mask(dog, [[1, 2, 2], [2, 2, 2]], [1.0, 1.0]).tolist() == [False, False]
