@@ -26,7 +26,7 @@ method='k', k=0.05, sigma=1)`` (scikit-image 0.26):
 import numpy as np
 from scipy.ndimage import maximum_filter
 
-from ._validate import as_real_array, check_finite_number, check_int, check_nonnegative, check_positive
+from ._validate import as_real_array, check_bool, check_finite_number, check_int, check_nonnegative, check_positive
 from .edges.canny import _unit_range
 from .edges.gradients import gradient
 from .filtering import gaussian_blur, gaussian_kernel
@@ -463,6 +463,4 @@ def corner_peaks(response, *, min_distance=1, threshold_abs=None, threshold_rel=
     threshold = float(response.min()) if threshold_abs is None else check_finite_number(threshold_abs, "threshold_abs")
     if threshold_rel is not None:
         threshold = max(threshold, check_finite_number(threshold_rel, "threshold_rel") * float(response.max()))
-    if not isinstance(exclude_border, (bool, np.bool_)):
-        raise TypeError(f"exclude_border must be True or False, got {exclude_border!r}")
-    return _peaks(response, min_distance, threshold, bool(exclude_border))
+    return _peaks(response, min_distance, threshold, check_bool(exclude_border, "exclude_border"))

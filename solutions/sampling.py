@@ -279,7 +279,8 @@ def _beyond_nyquist(shape, factor):
     """Mask of the 2-D DFT bins whose frequency exceeds 1 / (2 factor) cycles per pixel along either axis."""
     # Bin i of M stands for |i| / M cycles per pixel; |i| / M > 1 / (2 factor) is tested in integers
     # (2 factor |i| > M), so that a bin exactly at the limit never depends on floating-point rounding.
-    rows = np.abs(np.fft.fftfreq(shape[0], d=1.0 / shape[0])).round().astype(np.int64)[:, np.newaxis]
+    index = np.arange(shape[0], dtype=np.int64)  # numpy's FFT order: 0, 1, …, then the negative bins
+    rows = np.minimum(index, shape[0] - index)[:, np.newaxis]
     cols = np.arange(shape[1] // 2 + 1, dtype=np.int64)[np.newaxis, :]
     return (2 * factor * rows > shape[0]) | (2 * factor * cols > shape[1])
 
