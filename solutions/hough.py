@@ -41,10 +41,6 @@ def _edge_points(image):
     return cols, rows
 
 
-def _check_edges(image):
-    return as_real_array(image, "image", ndims=(2,), kinds="biuf", finite=True)
-
-
 def default_angles(n=180):
     """skimage's default angles: ``n`` values from -pi/2 (included) to pi/2 (excluded).
 
@@ -129,7 +125,7 @@ def hough_lines(image, theta=None):
     >>> acc.shape, int(acc[:, 0].max()), float(distances[acc[:, 0].argmax()])
     ((17, 2), 5, 2.0)
     """
-    image = _check_edges(image)
+    image = as_real_array(image, "image", ndims=(2,), kinds="biuf", finite=True)
     if theta is None:
         angles = default_angles()
     else:
@@ -286,7 +282,7 @@ def slope_intercept_accumulator(image, slopes, intercepts):
     >>> acc.tolist()
     [[0, 1, 1], [0, 4, 0]]
     """
-    image = _check_edges(image)
+    image = as_real_array(image, "image", ndims=(2,), kinds="biuf", finite=True)
     slopes = as_real_array(slopes, "slopes", ndims=(1,), kinds="iuf", finite=True).astype(np.float64)
     intercepts = _uniform_bins(intercepts, "intercepts")
     return _slope_intercept(image, slopes, intercepts)
@@ -487,7 +483,7 @@ def hough_circles(image, radii):
     >>> [int(i) for i in np.unravel_index(int(acc.argmax()), acc.shape)], int(acc.max()) == dy.size
     ([1, 4, 4], True)
     """
-    image = _check_edges(image)
+    image = as_real_array(image, "image", ndims=(2,), kinds="biuf", finite=True)
     radii = np.asarray(radii)
     if radii.ndim == 0:
         radii = radii[np.newaxis]

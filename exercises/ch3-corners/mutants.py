@@ -33,7 +33,7 @@ MUTANTS = [
            note="a window of d + 1 instead of 2d + 1: on the visible map the spacing passes still drop the "
                 "3.0 next to the 5.0; a neighbour farther than d / 2 but not stronger shows it"),
     Mutant("peaks-border-kept", "corner-peaks", "corner_peaks",
-           "return _peaks(response, min_distance, threshold, bool(exclude_border))",
+           "return _peaks(response, min_distance, threshold, check_bool(exclude_border, \"exclude_border\"))",
            "return _peaks(response, min_distance, threshold, False)", passes_visible=False,
            note="never excludes the border: the visible 9.0 on row 0 appears"),
     Mutant("peaks-at-or-above", "corner-peaks", "_peaks",
