@@ -23,6 +23,7 @@ from autograder.paths import REPO
 from tests.autograder.kernels import kernel
 
 GUARD = (REPO / "autograder" / "in_kernel" / "guard.py").read_text()
+COLLECTOR = (REPO / "autograder" / "in_kernel" / "collect.py").read_text()
 HIST_BANNED = ["np.histogram", "numpy.histogram", "skimage", "cv2"]
 
 SIMULATE = '''
@@ -256,6 +257,9 @@ def _reference_cases():
 def test_reference_solutions_run_armed(fresh_guarded, source, spec):
     guarded = fresh_guarded
     assert "ERROR" not in guarded.run(textwrap.dedent(source))
+    # As the grader does before it forks the collector: what the functions import is loaded in the
+    # kernel (numpy 2 loads numpy.fft on first use, which the armed child may not do).
+    assert "ERROR" not in guarded.run(COLLECTOR + "\n_cvc_preload(globals())")
     for call, expected in list(zip(spec.cases, spec.expected))[:3]:
         status, results = collect(guarded, spec.function, spec.banned, list(call.args), dict(call.kwargs))
         assert status == 0, call.label
